@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(storesep VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Six-degree-of-freedom store separation trajectories at speeds up to the critical Mach number")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+# RelWithDebInfo defaults to -O2 -g; trajectory tests need at least -O2.
+
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(STORESEP_SANITIZE_ADDRESS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STORESEP_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
+option(STORESEP_NATIVE "Build with -march=native (benchmark builds; results are not portable)" OFF)
+option(STORESEP_BUILD_TESTS "Build the test suite" ON)
+option(STORESEP_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+
+include(cmake/StoresepOptions.cmake)
+include(cmake/StoresepDependencies.cmake)
+
+add_subdirectory(engine)
+add_subdirectory(tools)
+
+if(STORESEP_BUILD_TESTS)
+  enable_testing()
+  include(cmake/StoresepTesting.cmake)
+  add_subdirectory(tests)
+endif()
+
+if(STORESEP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,5 @@
+# The physics library, one target per layer; dependencies point downward only
+# (see ../shared/design/ARCHITECTURE.md and tests/layering_test.cmake).
+add_subdirectory(common)
+add_subdirectory(geometry)
+add_subdirectory(config)

@@ -1,0 +1,1 @@
+# JSON configuration -> plain parameter structs; the only engine code that sees nlohmann-json.
