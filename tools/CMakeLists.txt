@@ -1,1 +1,12 @@
-# Command-line entry point(s).
+# Command-line entry point and its subcommands (CLI11 lives here, nowhere in engine/).
+add_library(storesep_cli
+  storesep/validate_command.cpp
+)
+add_library(storesep::cli ALIAS storesep_cli)
+target_link_libraries(storesep_cli PUBLIC storesep::config PRIVATE storesep::compile_options)
+
+add_executable(storesep storesep/main.cpp)
+target_link_libraries(storesep PRIVATE storesep::cli CLI11::CLI11 storesep::compile_options)
+target_compile_definitions(storesep PRIVATE
+  STORESEP_VERSION="${PROJECT_VERSION}"
+  STORESEP_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

@@ -35,16 +35,17 @@ double SegmentEndRadius(const ProfileSegment& seg) {
                                          : seg.radius_end_m;
 }
 
-std::string Metres(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value << " m";
-  return out.str();
-}
 
 }  // namespace
 
-std::vector<ProfileIssue> CheckBodyProfileSpec(const BodyProfileSpec& spec) {
+std::vector<ProfileIssue> CheckBodyProfileSpec(const BodyProfileSpec& spec, double metres_per_display_unit,
+                                               const std::string& display_unit) {
+  const auto Metres = [&](double value_m) {
+    std::ostringstream out;
+    out.precision(6);
+    out << value_m / metres_per_display_unit << " " << display_unit;
+    return out.str();
+  };
   std::vector<ProfileIssue> issues;
   double scale = 0.0;
   for (const auto& seg : spec.segments) scale = std::max({scale, std::abs(SegmentStartRadius(seg)), std::abs(SegmentEndRadius(seg))});

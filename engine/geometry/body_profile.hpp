@@ -44,7 +44,10 @@ struct ProfileIssue {
   std::string where;
   std::string rule;
 };
-std::vector<ProfileIssue> CheckBodyProfileSpec(const BodyProfileSpec& spec);
+/// `metres_per_display_unit` and `display_unit` choose how lengths appear in the rules (a config
+/// file's own unit system, so that messages quote numbers as the user wrote them).
+std::vector<ProfileIssue> CheckBodyProfileSpec(const BodyProfileSpec& spec, double metres_per_display_unit = 1.0,
+                                               const std::string& display_unit = "m");
 
 class BodyProfile {
  public:

@@ -1,0 +1,77 @@
+#pragma once
+// A whole configuration as plain data (report 6.2's input list), SI units, radians. Produced by
+// ParseConfiguration (config_reader.hpp); no JSON types appear here.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/common/units.hpp"
+#include "engine/geometry/aircraft_description.hpp"
+#include "engine/geometry/store_description.hpp"
+
+namespace storesep::config {
+
+/// Aircraft flight condition (report 6.2 item 1). Density and speed come from the 1976 standard
+/// atmosphere at altitude_m unless given explicitly.
+struct FlightCondition {
+  double mach = 0.0;
+  double altitude_m = 0.0;
+  double alpha_rad = 0.0;            ///< aircraft angle of attack α_f
+  double flight_path_rad = 0.0;      ///< flight-path angle γ, positive climbing
+  std::optional<double> density_kg_m3;
+  std::optional<double> velocity_mps;  ///< true airspeed; default mach times the speed of sound
+};
+
+/// A force acting normal to the store axis at one ejector foot until the foot has travelled its
+/// stroke: constant, or tabulated against stroke.
+struct EjectorFoot {
+  double x_aft_of_nose_m = 0.0;
+  double stroke_m = 0.0;
+  std::optional<double> force_N;
+  std::vector<double> table_stroke_m;
+  std::vector<double> table_force_N;
+};
+
+/// Which store is released and how (report 6.2: initial velocity normal to the store axis in the
+/// vertical plane and initial pitch rate), plus the ejector model.
+struct ReleaseDescription {
+  std::string store;
+  double ejection_velocity_mps = 0.0;  ///< downward, normal to the store axis
+  double ejection_pitch_rate_radps = 0.0;  ///< positive nose up
+  double initial_drop_m = 0.0;         ///< displacement below the carriage position at t = 0
+  std::vector<EjectorFoot> ejectors;
+};
+
+enum class TrajectoryMode { kFreeFlight, kCaptive };
+
+/// Trajectory options of report 6.2 and integration settings.
+struct TrajectoryOptions {
+  TrajectoryMode mode = TrajectoryMode::kFreeFlight;
+  bool damping = true;
+  bool rolling_moment = true;
+  double end_time_s = 1.0;
+  double output_interval_s = 0.01;
+  double relative_tolerance = 1e-8;
+  double absolute_tolerance = 1e-10;  ///< on the SI state (m, m/s, rad/s, quaternion)
+  int body_stations = 20;              ///< axial stations for the body loads (report 2: about 20)
+};
+
+struct Configuration {
+  std::string name;
+  std::string description;
+  units::UnitSystem units = units::UnitSystem::kSI;
+  FlightCondition flight;
+  std::map<std::string, geometry::BodyShape> shapes;
+  std::optional<geometry::FuselageDescription> fuselage;
+  std::optional<geometry::WingDescription> wing;
+  std::vector<geometry::PylonDescription> pylons;
+  std::vector<geometry::RackDescription> racks;
+  std::map<std::string, geometry::StoreType> store_types;
+  std::vector<geometry::StoreInstance> stores;
+  std::optional<ReleaseDescription> release;
+  TrajectoryOptions trajectory;
+};
+
+}  // namespace storesep::config

@@ -1,0 +1,13 @@
+# End-to-end: the storesep program on the bundled configurations.
+add_test(NAME cli_validate_bundled_configs
+  COMMAND storesep validate
+    ${PROJECT_SOURCE_DIR}/configs/single_sc_unfinned.json ${PROJECT_SOURCE_DIR}/configs/single_sc_finned.json
+    ${PROJECT_SOURCE_DIR}/configs/single_sb_finned.json ${PROJECT_SOURCE_DIR}/configs/ter_sc.json
+    ${PROJECT_SOURCE_DIR}/configs/mer_fuselage.json ${PROJECT_SOURCE_DIR}/configs/wing_only.json
+    ${PROJECT_SOURCE_DIR}/configs/store_alone.json)
+set_tests_properties(cli_validate_bundled_configs PROPERTIES LABELS end_to_end)
+
+storesep_add_test(NAME cli_validate_test
+  SOURCES validate_command_test.cpp
+  LIBS storesep::cli
+  LABELS end_to_end)

@@ -1,0 +1,57 @@
+#include "tools/storesep/validate_command.hpp"
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+namespace storesep::cli {
+namespace {
+
+const std::string kSource = STORESEP_SOURCE_DIR;
+const std::string kProgram = std::string(STORESEP_BINARY_DIR) + "/tools/storesep";
+
+std::filesystem::path WriteTemp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+int ExitStatusOf(const std::string& arguments) {
+  const int status = std::system((kProgram + " " + arguments + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(ValidateCommand, PrintsOneSummaryLinePerValidFile) {
+  std::ostringstream out, err;
+  const std::string file = kSource + "/configs/ter_sc.json";
+  EXPECT_EQ(RunValidate({file}, out, err), 0);
+  EXPECT_EQ(out.str(), file + ": valid: US units; Mach 0.4, 1524 m, alpha 4 deg; fuselage, wing (1 segment), 1 pylon, "
+                              "1 rack, 3 stores; releases S1\n");
+  EXPECT_EQ(err.str(), "");
+}
+
+TEST(ValidateCommand, PrintsEveryErrorOfAnInvalidFileAndGoesOn) {
+  const auto bad = WriteTemp("storesep_bad.json", R"({"units": "SI", "flight": {"mach": 2, "altitude": -1, "alpha_deg": 0}})");
+  std::ostringstream out, err;
+  const std::string good = kSource + "/configs/wing_only.json";
+  EXPECT_EQ(RunValidate({bad.string(), good}, out, err), 2);
+  EXPECT_EQ(err.str(), bad.string() + ": /flight/mach = 2: must be < 1\n" + bad.string() +
+                           ": /flight/altitude = -1: must be >= 0\n");
+  EXPECT_NE(out.str().find(good + ": valid"), std::string::npos);
+}
+
+TEST(ValidateCommand, ProgramExitStatusSaysValidInvalidOrUsage) {
+  EXPECT_EQ(ExitStatusOf("validate " + kSource + "/configs/store_alone.json"), 0);
+  const auto bad = WriteTemp("storesep_empty.json", "");
+  EXPECT_EQ(ExitStatusOf("validate " + bad.string()), 2);
+  EXPECT_EQ(ExitStatusOf("--version"), 0);
+  EXPECT_NE(ExitStatusOf("frobnicate"), 0);
+}
+
+}  // namespace
+}  // namespace storesep::cli

@@ -1,0 +1,14 @@
+storesep_add_test(NAME config_reader_test
+  SOURCES config_reader_test.cpp
+  LIBS storesep::config
+  LABELS unit)
+
+storesep_add_test(NAME config_schema_agreement_test
+  SOURCES schema_agreement_test.cpp
+  LIBS storesep::config
+  LABELS unit)
+
+# The JSON Schema is the documented contract; Debian's python3-jsonschema checks it.
+add_test(NAME config_schema_python
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/schema/check_config_schema.py)
+set_tests_properties(config_schema_python PROPERTIES LABELS unit)

@@ -1,0 +1,208 @@
+#include "engine/config/config_reader.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "engine/config/json_file.hpp"
+
+namespace storesep::config {
+namespace {
+
+using ::testing::ElementsAre;
+using nlohmann::json;
+
+const std::filesystem::path kConfigs = std::filesystem::path(STORESEP_SOURCE_DIR) / "configs";
+
+json ReadBundled(const std::string& name) {
+  std::vector<std::string> errors;
+  auto document = ReadJsonFile(kConfigs / name, name, errors);
+  EXPECT_TRUE(errors.empty()) << errors.front();
+  return *document;
+}
+
+/// Errors of a document as `storesep validate` would print them for a file named x.json.
+std::vector<std::string> ErrorsOf(const json& document) {
+  Diagnostics diagnostics;
+  ParseConfiguration(document, diagnostics);
+  return diagnostics.Format("x.json");
+}
+
+std::vector<std::string> ErrorsOfText(const std::string& text) {
+  std::vector<std::string> errors;
+  if (auto document = ParseJsonText(text, "x.json", errors)) return ErrorsOf(*document);
+  return errors;
+}
+
+/// The bundled single-store config with one change applied at a JSON pointer.
+json SingleStoreWith(const std::string& pointer, const json& value) {
+  json document = ReadBundled("single_sc_unfinned.json");
+  document[json::json_pointer(pointer)] = value;
+  return document;
+}
+
+TEST(ConfigReader, EveryBundledConfigIsValid) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kConfigs)) {
+    if (entry.path().extension() != ".json") continue;
+    const LoadResult result = LoadConfiguration(entry.path());
+    EXPECT_TRUE(result.configuration.has_value()) << entry.path() << ": " << (result.errors.empty() ? "" : result.errors.front());
+    ++count;
+  }
+  EXPECT_GE(count, 7);
+}
+
+TEST(ConfigReader, UsUnitsAreConvertedOnceToSI) {
+  const LoadResult result = LoadConfiguration(kConfigs / "single_sc_unfinned.json");
+  ASSERT_TRUE(result.configuration);
+  const Configuration& config = *result.configuration;
+  EXPECT_EQ(config.units, units::UnitSystem::kUS);
+  EXPECT_NEAR(config.flight.altitude_m, 1524.0, 1e-9);
+  EXPECT_NEAR(config.flight.alpha_rad, 4.0 * std::numbers::pi / 180.0, 1e-15);
+  const geometry::StoreType& sc = config.store_types.at("Sc");
+  EXPECT_NEAR(sc.mass.mass_kg, 15.53 * 14.593902937206364, 1e-9);
+  EXPECT_NEAR(sc.mass.inertia_O_B(1, 1), 80.0 * 14.593902937206364 * 0.3048 * 0.3048, 1e-9);
+  EXPECT_NEAR(sc.mass.moment_center_aft_of_nose_m, 4.0 * 0.3048, 1e-12);
+  EXPECT_NEAR(config.wing->stations.back().y_m, 17.5 * 0.3048, 1e-12);
+  EXPECT_NEAR(config.release->ejection_velocity_mps, 3.048, 1e-12);
+  EXPECT_NEAR(config.shapes.at("Sc").profile.segments[0].radius_end_m, 0.625 * 0.3048, 1e-12);
+}
+
+TEST(ConfigReader, PolynomialCoefficientsCarryTheirLengthPowers) {
+  json document = ReadBundled("store_alone.json");
+  // r = 0.5 t - 0.05 t^2 (ft) over 5 ft ends at 1.25 ft with zero slope; then a 3 ft cylinder.
+  document["shapes"]["Sc"]["segments"] = json::parse(R"([
+      {"shape": "polynomial", "length": 5.0, "coefficients": [0.0, 0.5, -0.05]},
+      {"shape": "conical", "length": 3.0, "radius_start": 1.25, "radius_end": 1.25}])");
+  Diagnostics diagnostics;
+  const Configuration config = ParseConfiguration(document, diagnostics);
+  ASSERT_TRUE(diagnostics.Empty()) << diagnostics.Format("x.json").front();
+  const geometry::BodyProfile profile(config.shapes.at("Sc").profile);
+  EXPECT_NEAR(profile.Radius(2.0 * 0.3048), (0.5 * 2.0 - 0.05 * 4.0) * 0.3048, 1e-14);
+  EXPECT_NEAR(profile.Slope(2.0 * 0.3048), 0.5 - 0.1 * 2.0, 1e-14);
+}
+
+TEST(ConfigErrors, UnknownKeyIsNamedWithASuggestion) {
+  json document = ReadBundled("single_sc_unfinned.json");
+  document["flight"].erase("mach");
+  document["flight"]["mahc"] = 0.4;
+  EXPECT_THAT(ErrorsOf(document), ElementsAre("x.json: /flight: missing required key \"mach\"",
+                                              "x.json: /flight/mahc: unknown key (did you mean \"mach\"?)"));
+  EXPECT_THAT(ErrorsOf(SingleStoreWith("/wing/colour", "grey")), ElementsAre("x.json: /wing/colour: unknown key"));
+}
+
+TEST(ConfigErrors, WrongType) {
+  EXPECT_THAT(ErrorsOf(SingleStoreWith("/flight/mach", "0.4")),
+              ElementsAre("x.json: /flight/mach = \"0.4\": must be a number"));
+  EXPECT_THAT(ErrorsOf(SingleStoreWith("/trajectory/damping", 1)),
+              ElementsAre("x.json: /trajectory/damping = 1: must be true or false"));
+}
+
+TEST(ConfigErrors, NegativeMass) {
+  EXPECT_THAT(ErrorsOf(SingleStoreWith("/store_types/Sc/mass", -3)),
+              ElementsAre("x.json: /store_types/Sc/mass = -3: must be > 0"));
+}
+
+TEST(ConfigErrors, InertiaNotPositiveDefinite) {
+  EXPECT_THAT(ErrorsOf(SingleStoreWith("/store_types/Sc/inertia/ixy", 50.0)),
+              ElementsAre("x.json: /store_types/Sc/inertia: inertia tensor must be positive definite "
+                          "(principal moments -17.61, 80, 105.6)"));
+  // Positive definite but not a rigid body: Ixx > Iyy + Izz.
+  EXPECT_THAT(ErrorsOf(SingleStoreWith("/store_types/Sc/inertia/ixx", 170.0)),
+              ElementsAre("x.json: /store_types/Sc/inertia: principal moments (80, 80, 170) violate the triangle "
+                          "inequality of a rigid body"));
+}
+
+TEST(ConfigErrors, MachMustBeSubsonic) {
+  EXPECT_THAT(ErrorsOf(SingleStoreWith("/flight/mach", 1.0)), ElementsAre("x.json: /flight/mach = 1.0: must be < 1"));
+}
+
+TEST(ConfigErrors, StoreOverlappingPylon) {
+  // Raised 0.293 ft: its top (zeta 1.6 - 0.625 ft) is then above the pylon tip at zeta 1.268 ft.
+  EXPECT_THAT(ErrorsOf(SingleStoreWith("/stores/0/nose/zeta", 1.6)),
+              ElementsAre("x.json: /stores/0: overlaps pylon \"P1\" (/pylons/0) at carriage by 0.293 ft"));
+}
+
+TEST(ConfigErrors, StoresOverlappingEachOther) {
+  json document = ReadBundled("ter_sc.json");
+  // S2 moved inboard to 0.633 ft from the rack axis plane: centre distances 0.750 ft to the rack
+  // (radii sum 1.075 ft) and 0.999 ft to S1 (1.25 ft); S1's depth is sampled on its surface.
+  document["stores"][1]["nose"]["eta"] = -5.2;
+  EXPECT_THAT(ErrorsOf(document),
+              ElementsAre("x.json: /stores/0: overlaps store \"S2\" (/stores/1) at carriage by 0.243 ft",
+                          "x.json: /stores/1: overlaps rack \"TER1\" (/racks/0) at carriage by 0.3249 ft"));
+}
+
+TEST(ConfigErrors, MissingReleasedStore) {
+  EXPECT_THAT(ErrorsOf(SingleStoreWith("/release/store", "S9")),
+              ElementsAre("x.json: /release/store = \"S9\": no store of that name in /stores"));
+}
+
+TEST(ConfigErrors, BadUnitSystem) {
+  EXPECT_THAT(ErrorsOf(SingleStoreWith("/units", "metric")),
+              ElementsAre("x.json: /units = \"metric\": must be one of \"SI\", \"US\""));
+}
+
+TEST(ConfigErrors, MalformedJsonNamesLineAndColumn) {
+  EXPECT_THAT(ErrorsOfText("{\n  \"units\": \"SI\",\n  \"flight\": {\"mach\": 0.4,}\n}\n"),
+              ElementsAre("x.json:3:26: malformed JSON: syntax error while parsing object key - unexpected '}'; "
+                          "expected string literal"));
+}
+
+TEST(ConfigErrors, EmptyFile) {
+  EXPECT_THAT(ErrorsOfText(""), ElementsAre("x.json: empty file (expected a JSON object)"));
+  EXPECT_THAT(ErrorsOfText("  \n"), ElementsAre("x.json: empty file (expected a JSON object)"));
+  EXPECT_THAT(ErrorsOfText("[1, 2]"), ElementsAre("x.json: (document root) = [1,2]: must be an object"));
+}
+
+TEST(ConfigErrors, CenterOfMassOutsideTheBody) {
+  EXPECT_THAT(ErrorsOf(SingleStoreWith("/store_types/Sc/cg_offset/z", 0.7)),
+              ElementsAre("x.json: /store_types/Sc/cg_offset: the center of mass must lie inside the store body"));
+}
+
+TEST(ConfigErrors, ShapeSegmentsMustJoin) {
+  EXPECT_THAT(ErrorsOf(SingleStoreWith("/shapes/Sc/segments/1/radius_start", 0.6)),
+              ElementsAre("x.json: /shapes/Sc/segments/1: starts at radius 0.6 ft but the previous segment ends at "
+                          "0.625 ft"));
+}
+
+TEST(ConfigErrors, EveryErrorInTheFileIsReported) {
+  json document = ReadBundled("single_sc_unfinned.json");
+  document["flight"]["mach"] = 1.5;
+  document["store_types"]["Sc"]["mass"] = 0;
+  document["stores"][0]["nose"]["xi"] = "aft";
+  document["wing"]["lattice"]["chordwise"] = 0;
+  EXPECT_THAT(ErrorsOf(document), ElementsAre("x.json: /flight/mach = 1.5: must be < 1",
+                                              "x.json: /wing/lattice/chordwise = 0: must be >= 1",
+                                              "x.json: /store_types/Sc/mass = 0: must be > 0",
+                                              "x.json: /stores/0/nose/xi = \"aft\": must be a number"));
+}
+
+TEST(ConfigErrors, ReferencesAndNamesAreChecked) {
+  json document = ReadBundled("ter_sc.json");
+  document["stores"][2]["name"] = "S1";
+  document["stores"][0]["type"] = "Mk82";
+  document["racks"][0]["pylon"] = "P7";
+  EXPECT_THAT(ErrorsOf(document), ElementsAre("x.json: /racks/0/pylon = \"P7\": no pylon of that name in /pylons",
+                                              "x.json: /stores/0/type = \"Mk82\": no store type of that name in /store_types",
+                                              "x.json: /stores/2/name = \"S1\": duplicate store name"));
+}
+
+TEST(ConfigErrors, PylonOutsideTheWingAndWrongMountKeys) {
+  json document = ReadBundled("single_sc_unfinned.json");
+  document["pylons"][0]["center_xi"] = -30.0;
+  EXPECT_THAT(ErrorsOf(document),
+              ElementsAre("x.json: /pylons/0/center_xi = -30.0: applies only to \"mount\": \"fuselage\""));
+  document = ReadBundled("wing_only.json");
+  document["pylons"] = json::parse(R"([{"name": "P", "y": 17.0, "center_x_over_local_chord": 0.5, "root_chord": 6,
+      "tip_chord": 6, "height": 1, "thickness": {"naca4_t_over_c": 0.1}}])");
+  EXPECT_THAT(ErrorsOf(document), ElementsAre("x.json: /pylons/0/root_chord: the pylon root must lie within the local "
+                                              "wing chord (5.12 ft at y = 17 ft)"));
+}
+
+}  // namespace
+}  // namespace storesep::config
