@@ -118,7 +118,7 @@ class ConfigChecker {
   }
 
   void BuildProfiles() {
-    for (const auto& [name, shape] : config_.shapes) {
+    for (const auto& [name, shape] : config_.airframe.shapes) {
       const auto issues = geometry::CheckBodyProfileSpec(shape.profile, metres_per_unit_, unit_name_);
       for (const auto& issue : issues) Report(d_, "/shapes/" + EscapePointerToken(name) + "/" + issue.where, "", issue.rule);
       if (issues.empty()) profiles_.emplace(name, BodyProfile(shape.profile));
@@ -126,7 +126,7 @@ class ConfigChecker {
   }
 
   const BodyProfile* Shape(const std::string& name, const std::string& pointer) {
-    if (!config_.shapes.count(name)) {
+    if (!config_.airframe.shapes.count(name)) {
       Report(d_, pointer, Quoted(name), "no shape of that name in /shapes");
       return nullptr;
     }
@@ -135,12 +135,12 @@ class ConfigChecker {
   }
 
   void CheckFuselage() {
-    if (config_.fuselage) fuselage_ = Shape(config_.fuselage->shape, "/fuselage/shape");
+    if (config_.airframe.fuselage) fuselage_ = Shape(config_.airframe.fuselage->shape, "/fuselage/shape");
   }
 
   void CheckWing() {
-    if (!config_.wing) return;
-    const auto& th = config_.wing->thickness;
+    if (!config_.airframe.wing) return;
+    const auto& th = config_.airframe.wing->thickness;
     CheckThicknessTable(th, "/wing/thickness");
   }
 
@@ -159,36 +159,36 @@ class ConfigChecker {
 
   void CheckPylons() {
     std::set<std::string> names;
-    for (std::size_t i = 0; i < config_.pylons.size(); ++i) {
-      const auto& pylon = config_.pylons[i];
+    for (std::size_t i = 0; i < config_.airframe.pylons.size(); ++i) {
+      const auto& pylon = config_.airframe.pylons[i];
       const std::string pointer = "/pylons/" + std::to_string(i);
       if (!names.insert(pylon.name).second) Report(d_, pointer + "/name", Quoted(pylon.name), "duplicate pylon name");
       CheckThicknessTable(pylon.thickness, pointer + "/thickness");
       if (pylon.mount == geometry::PylonMount::kWing) {
-        if (!config_.wing) {
+        if (!config_.airframe.wing) {
           Report(d_, pointer + "/mount", "\"wing\"", "a wing-mounted pylon needs /wing");
           continue;
         }
-        const double semispan = geometry::WingSemispan(*config_.wing);
+        const double semispan = geometry::WingSemispan(*config_.airframe.wing);
         if (pylon.y_m >= semispan) {
           Report(d_, pointer + "/y", "", "must lie inside the wing semispan (" + Metres(semispan) + ")");
           continue;
         }
-        const auto section = geometry::WingSectionAt(*config_.wing, pylon.y_m);
+        const auto section = geometry::WingSectionAt(*config_.airframe.wing, pylon.y_m);
         const double half = 0.5 * pylon.root_chord_m / section.chord_m;
         if (pylon.center_x_over_local_chord - half < 0.0 || pylon.center_x_over_local_chord + half > 1.0) {
           Report(d_, pointer + "/root_chord", "", "the pylon root must lie within the local wing chord (" +
                                                       Metres(section.chord_m) + " at y = " + Metres(pylon.y_m) + ")");
         }
-      } else if (!config_.fuselage) {
+      } else if (!config_.airframe.fuselage) {
         Report(d_, pointer + "/mount", "\"fuselage\"", "a fuselage-mounted pylon needs /fuselage");
       }
     }
   }
 
   void CheckRacks() {
-    for (std::size_t i = 0; i < config_.racks.size(); ++i) {
-      const auto& rack = config_.racks[i];
+    for (std::size_t i = 0; i < config_.airframe.racks.size(); ++i) {
+      const auto& rack = config_.airframe.racks[i];
       const std::string pointer = "/racks/" + std::to_string(i);
       if (!PylonNamed(rack.pylon)) Report(d_, pointer + "/pylon", Quoted(rack.pylon), "no pylon of that name in /pylons");
       if (const BodyProfile* profile = Shape(rack.shape, pointer + "/shape")) {
@@ -198,14 +198,14 @@ class ConfigChecker {
   }
 
   const geometry::PylonDescription* PylonNamed(const std::string& name) const {
-    for (const auto& pylon : config_.pylons) {
+    for (const auto& pylon : config_.airframe.pylons) {
       if (pylon.name == name) return &pylon;
     }
     return nullptr;
   }
 
   void CheckStoreTypes() {
-    for (const auto& [name, type] : config_.store_types) {
+    for (const auto& [name, type] : config_.airframe.store_types) {
       const std::string pointer = "/store_types/" + EscapePointerToken(name);
       const BodyProfile* profile = Shape(type.shape, pointer + "/shape");
       if (!profile) continue;
@@ -235,16 +235,16 @@ class ConfigChecker {
 
   void CheckStores() {
     std::set<std::string> names;
-    for (std::size_t i = 0; i < config_.stores.size(); ++i) {
-      const auto& store = config_.stores[i];
+    for (std::size_t i = 0; i < config_.airframe.stores.size(); ++i) {
+      const auto& store = config_.airframe.stores[i];
       const std::string pointer = "/stores/" + std::to_string(i);
       if (!names.insert(store.name).second) Report(d_, pointer + "/name", Quoted(store.name), "duplicate store name");
       if (!store.carried_on.empty() && !PylonNamed(store.carried_on) &&
-          std::none_of(config_.racks.begin(), config_.racks.end(), [&](const auto& r) { return r.name == store.carried_on; })) {
+          std::none_of(config_.airframe.racks.begin(), config_.airframe.racks.end(), [&](const auto& r) { return r.name == store.carried_on; })) {
         Report(d_, pointer + "/carried_on", Quoted(store.carried_on), "no pylon or rack of that name");
       }
-      const auto type = config_.store_types.find(store.type);
-      if (type == config_.store_types.end()) {
+      const auto type = config_.airframe.store_types.find(store.type);
+      if (type == config_.airframe.store_types.end()) {
         Report(d_, pointer + "/type", Quoted(store.type), "no store type of that name in /store_types");
         continue;
       }
@@ -258,14 +258,14 @@ class ConfigChecker {
   void CheckRelease() {
     if (!config_.release) return;
     const auto& release = *config_.release;
-    const auto store = std::find_if(config_.stores.begin(), config_.stores.end(),
+    const auto store = std::find_if(config_.airframe.stores.begin(), config_.airframe.stores.end(),
                                     [&](const auto& s) { return s.name == release.store; });
-    if (store == config_.stores.end()) {
+    if (store == config_.airframe.stores.end()) {
       Report(d_, "/release/store", Quoted(release.store), "no store of that name in /stores");
       return;
     }
-    const auto type = config_.store_types.find(store->type);
-    if (type == config_.store_types.end()) return;
+    const auto type = config_.airframe.store_types.find(store->type);
+    if (type == config_.airframe.store_types.end()) return;
     const auto profile = profiles_.find(type->second.shape);
     if (profile == profiles_.end()) return;
     for (std::size_t i = 0; i < release.ejectors.size(); ++i) {
@@ -308,12 +308,12 @@ class ConfigChecker {
           Report(d_, store.pointer, "", "overlaps " + other.label + " (" + other.pointer + ") at carriage by " + Metres(depth));
         }
       }
-      for (std::size_t p = 0; p < config_.pylons.size(); ++p) {
-        const auto& pylon = config_.pylons[p];
+      for (std::size_t p = 0; p < config_.airframe.pylons.size(); ++p) {
+        const auto& pylon = config_.airframe.pylons[p];
         const double fuselage_radius = fuselage_ && pylon.mount == geometry::PylonMount::kFuselage
                                            ? fuselage_->Radius(-pylon.center_xi_m)
                                            : 0.0;
-        const auto outline = geometry::MakePylonOutline(pylon, config_.wing ? &*config_.wing : nullptr, fuselage_radius);
+        const auto outline = geometry::MakePylonOutline(pylon, config_.airframe.wing ? &*config_.airframe.wing : nullptr, fuselage_radius);
         double depth = 0.0;
         ForEachSurfacePoint(store, [&](double, const Vec3& point) {
           depth = std::max(depth, DepthInsidePylon(outline, pylon.thickness, outline.eta_m, point));

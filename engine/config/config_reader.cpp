@@ -328,26 +328,26 @@ Configuration ParseConfiguration(const nlohmann::json& document, Diagnostics& di
   config.flight = ReadFlight(root.Object("flight"));
   if (auto shapes = root.OptionalObject("shapes")) {
     for (const std::string& name : shapes->TakeAllKeys()) {
-      config.shapes[name] = ReadShape(name, ObjectReader(document["shapes"][name], shapes->PointerTo(name),
+      config.airframe.shapes[name] = ReadShape(name, ObjectReader(document["shapes"][name], shapes->PointerTo(name),
                                                          shapes->ToSI(), diagnostics));
     }
   }
-  if (auto fuselage = root.OptionalObject("fuselage")) config.fuselage = geometry::FuselageDescription{fuselage->String("shape")};
-  if (auto wing = root.OptionalObject("wing")) config.wing = ReadWing(std::move(*wing));
+  if (auto fuselage = root.OptionalObject("fuselage")) config.airframe.fuselage = geometry::FuselageDescription{fuselage->String("shape")};
+  if (auto wing = root.OptionalObject("wing")) config.airframe.wing = ReadWing(std::move(*wing));
   if (auto pylons = root.OptionalArray("pylons")) {
-    for (std::size_t i = 0; i < pylons->Size(); ++i) config.pylons.push_back(ReadPylon(pylons->ObjectAt(i)));
+    for (std::size_t i = 0; i < pylons->Size(); ++i) config.airframe.pylons.push_back(ReadPylon(pylons->ObjectAt(i)));
   }
   if (auto racks = root.OptionalArray("racks")) {
-    for (std::size_t i = 0; i < racks->Size(); ++i) config.racks.push_back(ReadRack(racks->ObjectAt(i)));
+    for (std::size_t i = 0; i < racks->Size(); ++i) config.airframe.racks.push_back(ReadRack(racks->ObjectAt(i)));
   }
   if (auto types = root.OptionalObject("store_types")) {
     for (const std::string& name : types->TakeAllKeys()) {
-      config.store_types[name] = ReadStoreType(name, ObjectReader(document["store_types"][name], types->PointerTo(name),
+      config.airframe.store_types[name] = ReadStoreType(name, ObjectReader(document["store_types"][name], types->PointerTo(name),
                                                                   types->ToSI(), diagnostics));
     }
   }
   if (auto stores = root.OptionalArray("stores")) {
-    for (std::size_t i = 0; i < stores->Size(); ++i) config.stores.push_back(ReadStore(stores->ObjectAt(i)));
+    for (std::size_t i = 0; i < stores->Size(); ++i) config.airframe.stores.push_back(ReadStore(stores->ObjectAt(i)));
   }
   if (auto release = root.OptionalObject("release")) config.release = ReadRelease(std::move(*release));
   config.trajectory = ReadTrajectory(root.OptionalObject("trajectory"));

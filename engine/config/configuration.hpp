@@ -8,8 +8,7 @@
 #include <vector>
 
 #include "engine/common/units.hpp"
-#include "engine/geometry/aircraft_description.hpp"
-#include "engine/geometry/store_description.hpp"
+#include "engine/geometry/airframe_description.hpp"
 
 namespace storesep::config {
 
@@ -63,13 +62,7 @@ struct Configuration {
   std::string description;
   units::UnitSystem units = units::UnitSystem::kSI;
   FlightCondition flight;
-  std::map<std::string, geometry::BodyShape> shapes;
-  std::optional<geometry::FuselageDescription> fuselage;
-  std::optional<geometry::WingDescription> wing;
-  std::vector<geometry::PylonDescription> pylons;
-  std::vector<geometry::RackDescription> racks;
-  std::map<std::string, geometry::StoreType> store_types;
-  std::vector<geometry::StoreInstance> stores;
+  geometry::AirframeDescription airframe;
   std::optional<ReleaseDescription> release;
   TrajectoryOptions trajectory;
 };

@@ -1,6 +1,7 @@
 # Aircraft and store description: body shapes, frames, Mach stretch.
 add_library(storesep_geometry
   aircraft_description.cpp
+  airframe_description.cpp
   body_profile.cpp
   wing_geometry.cpp
 )

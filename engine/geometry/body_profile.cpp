@@ -232,6 +232,12 @@ double BodyProfile::Slope(double s_m) const {
   return PieceSlope(piece, s_m - piece.s_start_m);
 }
 
+std::vector<double> BodyProfile::Joints() const {
+  std::vector<double> joints;
+  for (std::size_t i = 1; i < pieces_.size(); ++i) joints.push_back(pieces_[i].s_start_m);
+  return joints;
+}
+
 double BodyProfile::Volume() const {
   double volume = 0.0;
   for (const auto& piece : pieces_) {

@@ -64,6 +64,9 @@ class BodyProfile {
   /// Station of the maximum radius (the first one if it is attained over an interval).
   double MaxRadiusStation() const { return max_radius_station_m_; }
   double BaseRadius() const { return Radius(length_m_); }
+  /// Interior stations where the profile's slope may jump (segment joints or table ordinates),
+  /// increasing; quadratures split there.
+  std::vector<double> Joints() const;
   /// Enclosed volume (m^3), integrated exactly per segment by Gauss-Legendre quadrature.
   double Volume() const;
   const BodyProfileSpec& Spec() const { return spec_; }

@@ -63,13 +63,13 @@ TEST(ConfigReader, UsUnitsAreConvertedOnceToSI) {
   EXPECT_EQ(config.units, units::UnitSystem::kUS);
   EXPECT_NEAR(config.flight.altitude_m, 1524.0, 1e-9);
   EXPECT_NEAR(config.flight.alpha_rad, 4.0 * std::numbers::pi / 180.0, 1e-15);
-  const geometry::StoreType& sc = config.store_types.at("Sc");
+  const geometry::StoreType& sc = config.airframe.store_types.at("Sc");
   EXPECT_NEAR(sc.mass.mass_kg, 15.53 * 14.593902937206364, 1e-9);
   EXPECT_NEAR(sc.mass.inertia_O_B(1, 1), 80.0 * 14.593902937206364 * 0.3048 * 0.3048, 1e-9);
   EXPECT_NEAR(sc.mass.moment_center_aft_of_nose_m, 4.0 * 0.3048, 1e-12);
-  EXPECT_NEAR(config.wing->stations.back().y_m, 17.5 * 0.3048, 1e-12);
+  EXPECT_NEAR(config.airframe.wing->stations.back().y_m, 17.5 * 0.3048, 1e-12);
   EXPECT_NEAR(config.release->ejection_velocity_mps, 3.048, 1e-12);
-  EXPECT_NEAR(config.shapes.at("Sc").profile.segments[0].radius_end_m, 0.625 * 0.3048, 1e-12);
+  EXPECT_NEAR(config.airframe.shapes.at("Sc").profile.segments[0].radius_end_m, 0.625 * 0.3048, 1e-12);
 }
 
 TEST(ConfigReader, PolynomialCoefficientsCarryTheirLengthPowers) {
@@ -81,7 +81,7 @@ TEST(ConfigReader, PolynomialCoefficientsCarryTheirLengthPowers) {
   Diagnostics diagnostics;
   const Configuration config = ParseConfiguration(document, diagnostics);
   ASSERT_TRUE(diagnostics.Empty()) << diagnostics.Format("x.json").front();
-  const geometry::BodyProfile profile(config.shapes.at("Sc").profile);
+  const geometry::BodyProfile profile(config.airframe.shapes.at("Sc").profile);
   EXPECT_NEAR(profile.Radius(2.0 * 0.3048), (0.5 * 2.0 - 0.05 * 4.0) * 0.3048, 1e-14);
   EXPECT_NEAR(profile.Slope(2.0 * 0.3048), 0.5 - 0.1 * 2.0, 1e-14);
 }

@@ -22,11 +22,11 @@ std::string SummarizeConfiguration(const std::string& display_name, const config
        << config.flight.mach << ", " << config.flight.altitude_m << " m, alpha "
        << units::RadiansToDegrees(config.flight.alpha_rad) << " deg; ";
   std::vector<std::string> parts;
-  if (config.fuselage) parts.push_back("fuselage");
-  if (config.wing) parts.push_back("wing (" + Count(config.wing->stations.size() - 1, "segment", "segments") + ")");
-  if (!config.pylons.empty()) parts.push_back(Count(config.pylons.size(), "pylon", "pylons"));
-  if (!config.racks.empty()) parts.push_back(Count(config.racks.size(), "rack", "racks"));
-  if (!config.stores.empty()) parts.push_back(Count(config.stores.size(), "store", "stores"));
+  if (config.airframe.fuselage) parts.push_back("fuselage");
+  if (config.airframe.wing) parts.push_back("wing (" + Count(config.airframe.wing->stations.size() - 1, "segment", "segments") + ")");
+  if (!config.airframe.pylons.empty()) parts.push_back(Count(config.airframe.pylons.size(), "pylon", "pylons"));
+  if (!config.airframe.racks.empty()) parts.push_back(Count(config.airframe.racks.size(), "rack", "racks"));
+  if (!config.airframe.stores.empty()) parts.push_back(Count(config.airframe.stores.size(), "store", "stores"));
   for (std::size_t i = 0; i < parts.size(); ++i) line << (i ? ", " : "") << parts[i];
   if (parts.empty()) line << "no components";
   if (config.release) line << "; releases " << config.release->store;

@@ -1,0 +1,7 @@
+# Store loads from the velocity field seen by the store: body (report 5.2), empennage (5.3, App. I).
+add_library(storesep_loads
+  body_loads.cpp
+  body_stations.cpp
+)
+add_library(storesep::loads ALIAS storesep_loads)
+target_link_libraries(storesep_loads PUBLIC storesep::geometry storesep::common PRIVATE storesep::compile_options)
