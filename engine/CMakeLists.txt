@@ -2,5 +2,7 @@
 # (see ../shared/design/ARCHITECTURE.md and tests/layering_test.cmake).
 add_subdirectory(common)
 add_subdirectory(geometry)
+add_subdirectory(flow)
+add_subdirectory(dynamics)
 add_subdirectory(config)
 add_subdirectory(loads)

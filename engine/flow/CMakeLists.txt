@@ -1,6 +1,13 @@
 # Singularities (point sources, horseshoe vortices, source strips), body source fitting,
 # wing-pylon lattice solve, AirframeFlow. Links Eigen and Boost.Math only.
 add_library(storesep_flow
+  point_sources.cpp
+  dividing_streamline.cpp
+  body_source_fit.cpp
+  beskin_upwash.cpp
+  airframe_flow.cpp
 )
 add_library(storesep::flow ALIAS storesep_flow)
 target_link_libraries(storesep_flow PUBLIC storesep::geometry storesep::common PRIVATE storesep::compile_options)
+# The point-source kernel vectorises only if sqrt has no errno side effect (errno is never read).
+set_source_files_properties(point_sources.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

@@ -14,7 +14,7 @@ namespace storesep::geometry {
 /// Where the point sources of a body go (report 6.2): the source nearest the nose, and the spacing
 /// between sources as a fraction of the local body radius.
 struct SourcePlacement {
-  double first_source_s_over_length = 0.01;
+  double first_source_s_over_length = 0.001;
   double spacing_over_local_radius = 0.5;
 };
 

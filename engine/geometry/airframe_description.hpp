@@ -27,4 +27,10 @@ struct AirframeDescription {
   const RackDescription* FindRack(const std::string& name) const;
 };
 
+/// Whether a store hangs under the fuselage rather than the wing (report 5.1 treats the two
+/// differently): carried on a fuselage-mounted pylon or on a rack hanging from one; a store
+/// carried on nothing counts when its nose lies within the fuselage's maximum radius of the
+/// plane of symmetry. False if there is no fuselage or no such store.
+bool IsCarriedUnderFuselage(const AirframeDescription& airframe, const std::string& store);
+
 }  // namespace storesep::geometry

@@ -11,3 +11,8 @@ storesep_add_test(NAME cli_validate_test
   SOURCES validate_command_test.cpp
   LIBS storesep::cli
   LABELS end_to_end)
+
+storesep_add_test(NAME cli_survey_flow_test
+  SOURCES survey_flow_test.cpp
+  LIBS storesep::cli
+  LABELS end_to_end)

@@ -1,0 +1,91 @@
+#pragma once
+// Field points and velocities in the aircraft frame A (ξ forward, η right, ζ down; origin at the
+// fuselage nose). The AirframeFlow is the perturbation velocity the parent aircraft induces
+// anywhere, with the released store removed (report section 2, "primary interference"):
+// fuselage, racks and the other carried stores as point sources (report 4.1, 4.3), Beskin
+// upwash for stores under the fuselage (eq 39), evaluated in the stretched space (eq 1) and
+// mapped back to compressible velocities (eq 36).
+//
+// Thread safety: immutable after Build; Velocity() may be called concurrently from many threads,
+// each with its own Workspace.
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/common/vector_types.hpp"
+#include "engine/flow/body_source_fit.hpp"
+#include "engine/flow/point_sources.hpp"
+#include "engine/flow/prandtl_glauert.hpp"
+#include "engine/geometry/airframe_description.hpp"
+#include "engine/geometry/body_profile.hpp"
+
+namespace storesep::flow {
+
+/// The parts of the airframe field, evaluable one at a time for diagnostics.
+enum class FlowComponent { kFuselage, kRacks, kStores, kBeskin };
+inline constexpr std::array kAllFlowComponents = {FlowComponent::kFuselage, FlowComponent::kRacks,
+                                                  FlowComponent::kStores, FlowComponent::kBeskin};
+/// "fuselage", "racks", "stores", "beskin": the names `storesep survey flow --components` takes.
+const char* FlowComponentName(FlowComponent component);
+std::optional<FlowComponent> FlowComponentFromName(const std::string& name);
+
+/// What an AirframeFlow is built for (its cache key, with the airframe itself).
+struct AirframeFlowOptions {
+  double mach = 0.0;
+  double alpha_rad = 0.0;     ///< aircraft angle of attack α_f
+  std::string released_store;  ///< removed from the field; empty: every carried store stays
+  /// Report 5.1: for a store under the fuselage the fuselage angle of attack enters as the Beskin
+  /// cross flow and the wing is ignored; for stores under the wing neither. Set from
+  /// geometry::IsCarriedUnderFuselage of the released store.
+  bool store_under_fuselage = false;
+  SourceFitParams source_fit;  ///< placement defaults; each shape's own "sources" override them
+};
+
+/// One fitted body and how well its sources reproduce it.
+struct BodyFitSummary {
+  std::string body;   ///< e.g. "fuselage", "rack TER1", "store S2"
+  std::string shape;
+  SourceFitReport report;
+};
+
+class AirframeFlow {
+ public:
+  /// Per-thread scratch space; Velocity() resizes it only when a batch grows.
+  struct Workspace {
+    Vec3Batch p_I;
+  };
+
+  /// Fits every distinct body shape once at this Mach number and places the sources of the
+  /// fuselage, racks and the stores other than the released one.
+  /// Throws std::invalid_argument if a referenced shape is missing or a fit is impossible.
+  static AirframeFlow Build(const geometry::AirframeDescription& airframe, const AirframeFlowOptions& options);
+
+  /// Compressible perturbation velocity per unit free-stream speed at points p_A (m), in A,
+  /// summed over all components present. Precondition: u_A.size() == p_A.size().
+  void Velocity(const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& workspace) const;
+  /// The same for one component only.
+  void ComponentVelocity(FlowComponent component, const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& workspace) const;
+  /// Whether a component contributes at all in this flow.
+  bool Includes(FlowComponent component) const;
+
+  const AirframeFlowOptions& Options() const { return options_; }
+  const MachStretch& Stretch() const { return stretch_; }
+  const std::vector<BodyFitSummary>& BodyFits() const { return fits_; }
+  /// Point sources of one component, placed in the stretched frame I.
+  const std::vector<PointSourceSet>& Sources(FlowComponent component) const;
+
+ private:
+  AirframeFlow(AirframeFlowOptions options) : options_(std::move(options)), stretch_(options_.mach) {}
+  void AddIncompressible(FlowComponent component, const Vec3Batch& p_I, Vec3Batch& u_I) const;
+
+  AirframeFlowOptions options_;
+  MachStretch stretch_;
+  std::vector<PointSourceSet> fuselage_, racks_, stores_;
+  std::shared_ptr<const geometry::BodyProfile> beskin_fuselage_;  // set when the Beskin term applies
+  std::vector<BodyFitSummary> fits_;
+};
+
+}  // namespace storesep::flow

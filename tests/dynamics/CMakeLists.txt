@@ -1,0 +1,28 @@
+storesep_add_test(NAME dynamics_rigid_body_test
+  SOURCES rigid_body_test.cpp
+  LIBS storesep::dynamics
+  LABELS unit)
+storesep_add_test(NAME dynamics_attitude_test
+  SOURCES attitude_test.cpp
+  LIBS storesep::dynamics
+  LABELS unit)
+storesep_add_test(NAME dynamics_gravity_test
+  SOURCES gravity_test.cpp
+  LIBS storesep::dynamics
+  LABELS unit)
+storesep_add_test(NAME dynamics_atmosphere_test
+  SOURCES atmosphere_test.cpp
+  LIBS storesep::dynamics
+  LABELS verification)
+storesep_add_test(NAME dynamics_motion_verification_test
+  SOURCES motion_verification_test.cpp
+  LIBS storesep::dynamics
+  LABELS verification)
+storesep_add_test(NAME dynamics_report_equations_test
+  SOURCES report_equations_test.cpp
+  LIBS storesep::dynamics
+  LABELS verification)
+storesep_add_test(NAME dynamics_state_derivative_test
+  SOURCES state_derivative_test.cpp
+  LIBS storesep::dynamics
+  LABELS unit)

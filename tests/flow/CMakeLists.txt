@@ -1,0 +1,20 @@
+storesep_add_test(NAME flow_point_sources_test
+  SOURCES point_sources_test.cpp dividing_streamline_test.cpp
+  LIBS storesep::flow
+  LABELS unit)
+storesep_add_test(NAME flow_analytic_bodies_test
+  SOURCES analytic_bodies_test.cpp
+  LIBS storesep::flow
+  LABELS verification)
+storesep_add_test(NAME flow_reference_bodies_test
+  SOURCES reference_bodies_test.cpp
+  LIBS storesep::flow
+  LABELS verification)
+storesep_add_test(NAME flow_beskin_upwash_test
+  SOURCES beskin_upwash_test.cpp
+  LIBS storesep::flow
+  LABELS verification)
+storesep_add_test(NAME flow_prandtl_glauert_test
+  SOURCES prandtl_glauert_test.cpp
+  LIBS storesep::flow
+  LABELS verification)
