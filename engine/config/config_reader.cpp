@@ -220,16 +220,13 @@ geometry::EmpennageDescription ReadEmpennage(ObjectReader in) {
   fins.body_radius_m = in.Number("body_radius", R::Positive(), D::kLength);
   fins.roll_rad = in.NumberOr("roll_deg", 0.0, R::Closed(-180.0, 180.0), D::kAngleDeg);
   fins.station_aft_of_nose_m = in.Number("station_aft_of_nose", R::Positive(), D::kLength);
+  // The planform is always needed (the slope's reference area S_H and aspect ratio, report eq
+  // I-12); a measured slope of the fins alone may override the Helmbold estimate.
+  ObjectReader planform = in.Object("planform");
+  fins.planform = geometry::FinPlanform{
+      planform.Number("root_chord", R::Positive(), D::kLength), planform.Number("tip_chord", R::NonNegative(), D::kLength),
+      planform.NumberOr("leading_edge_sweep_deg", 0.0, R{-80.0, {}, 80.0, {}}, D::kAngleDeg)};
   fins.lift_curve_slope_per_rad = in.OptionalNumber("lift_curve_slope_per_rad", R{0.0, {}, {}, 2.0 * 3.14159265358979});
-  if (auto planform = in.OptionalObject("planform")) {
-    fins.planform = geometry::FinPlanform{planform->Number("root_chord", R::Positive(), D::kLength),
-                                          planform->Number("tip_chord", R::NonNegative(), D::kLength),
-                                          planform->NumberOr("leading_edge_sweep_deg", 0.0, R{-80.0, {}, 80.0, {}},
-                                                             D::kAngleDeg)};
-  }
-  if (fins.lift_curve_slope_per_rad.has_value() == fins.planform.has_value()) {
-    in.FailHere("must give exactly one of \"lift_curve_slope_per_rad\" or \"planform\"");
-  }
   return fins;
 }
 

@@ -38,8 +38,10 @@ struct EmpennageDescription {
   double body_radius_m = 0.0;     ///< average body radius in the fin region
   double roll_rad = 0.0;          ///< fin roll φ_f: 0 puts the fins in the x-y and x-z planes
   double station_aft_of_nose_m = 0.0;  ///< axial station where the fin loads act
-  std::optional<double> lift_curve_slope_per_rad;  ///< fins alone; or computed from planform
-  std::optional<FinPlanform> planform;
+  /// Fins alone (the exposed panel pair), per radian on the pair's planform area; when absent
+  /// it is computed from the planform (Helmbold).
+  std::optional<double> lift_curve_slope_per_rad;
+  FinPlanform planform;
 };
 
 enum class BodyLoadsMethod { kSlenderBody, kSourceDoublet };

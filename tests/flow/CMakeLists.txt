@@ -18,3 +18,7 @@ storesep_add_test(NAME flow_prandtl_glauert_test
   SOURCES prandtl_glauert_test.cpp
   LIBS storesep::flow
   LABELS verification)
+  LIBS storesep::flow
+  LABELS verification)
+  LIBS storesep::flow
+  LABELS verification)

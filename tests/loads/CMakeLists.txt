@@ -23,3 +23,4 @@ storesep_add_test(NAME loads_store_flow_test
   SOURCES store_flow_test.cpp
   LIBS storesep::loads storesep::config storesep::dynamics
   LABELS verification)
+

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "tools/storesep/run_command.hpp"
 #include "tools/storesep/survey_flow_command.hpp"
 #include "tools/storesep/validate_command.hpp"
 
@@ -40,6 +41,12 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   survey_flow->add_flag("--json", flow_request.json, "Print one JSON object");
 
+  storesep::cli::RunRequest run_request;
+  CLI::App* run = app.add_subcommand("run", "One trajectory of the configuration's released store");
+  run->add_option("config", run_request.config_file, "Configuration JSON file")->required();
+  run->add_option("-o,--output", run_request.output_file, "Write the time history (.csv)");
+  run->add_flag("--json", run_request.json, "Print the summary and history as one JSON object");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -48,6 +55,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*validate) return storesep::cli::RunValidate(validate_files, std::cout, std::cerr);
+    if (*run) return storesep::cli::RunTrajectory(run_request, std::cout, std::cerr);
     if (*survey_flow) return storesep::cli::RunSurveyFlow(flow_request, std::cout, std::cerr);
   } catch (const std::exception& error) {
     std::cerr << "storesep: internal error: " << error.what() << '\n';

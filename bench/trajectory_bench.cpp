@@ -1,0 +1,60 @@
+// One 1-second trajectory of the finned reference store (configs/single_sc_finned.json), and one
+// load evaluation on its own: wall time, load evaluations per trajectory, time per evaluation.
+
+#include <filesystem>
+
+#include <benchmark/benchmark.h>
+
+#include "engine/config/config_reader.hpp"
+#include "engine/trajectory/simulate.hpp"
+
+namespace {
+
+using namespace storesep;
+
+const config::Configuration& FinnedStore() {
+  static const config::Configuration config =
+      *config::LoadConfiguration(std::filesystem::path(STORESEP_SOURCE_DIR) / "configs/single_sc_finned.json").configuration;
+  return config;
+}
+
+void BM_FinnedStoreTrajectory(benchmark::State& state) {
+  const auto& config = FinnedStore();
+  const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, trajectory::AirframeFlowOptionsFor(config));
+  const trajectory::StoreCase store_case = trajectory::MakeStoreCase(config);
+  trajectory::TrajectoryWorkspace workspace;
+  int evaluations = 0;
+  for (auto _ : state) {
+    const auto result = trajectory::SimulateTrajectory(airframe, store_case, workspace);
+    evaluations = result.derivative_evaluations + static_cast<int>(result.history.t_s.size());
+    benchmark::DoNotOptimize(result.t_end_s);
+  }
+  state.counters["load_evaluations"] = evaluations;
+  state.counters["per_evaluation_s"] =
+      benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FinnedStoreTrajectory)->Unit(benchmark::kMillisecond);
+
+void BM_FinnedStoreLoadEvaluation(benchmark::State& state) {
+  const auto& config = FinnedStore();
+  const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, trajectory::AirframeFlowOptionsFor(config));
+  const trajectory::StoreCase store_case = trajectory::MakeStoreCase(config);
+  const trajectory::StoreAerodynamics aerodynamics(store_case);
+  trajectory::AerodynamicsWorkspace workspace;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(aerodynamics.Evaluate(airframe, store_case.initial_state, workspace).total.normal);
+  }
+}
+BENCHMARK(BM_FinnedStoreLoadEvaluation)->Unit(benchmark::kMicrosecond);
+
+void BM_AirframeFlowBuild(benchmark::State& state) {
+  const auto& config = FinnedStore();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(flow::AirframeFlow::Build(config.airframe, trajectory::AirframeFlowOptionsFor(config)).BodyFits().size());
+  }
+}
+BENCHMARK(BM_AirframeFlowBuild)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,32 @@
+#pragma once
+// Samples a trajectory's state and loads into the output channels of its time history
+// (aircraft frame A; angles converted to degrees at this edge, names ending _deg).
+
+#include <cstddef>
+
+#include "engine/dynamics/rigid_body.hpp"
+#include "engine/trajectory/store_aerodynamics.hpp"
+#include "engine/trajectory/store_case.hpp"
+#include "engine/trajectory/trajectory_result.hpp"
+
+namespace storesep::trajectory {
+
+class HistoryRecorder {
+ public:
+  explicit HistoryRecorder(const StoreCase& store_case);
+  /// Appends one output time.
+  void Record(double t_s, const dynamics::RigidBodyState& state, const AerodynamicLoads& loads);
+  /// Hands the history over (the recorder is empty afterwards).
+  TimeHistory Take() { return std::move(history_); }
+  const TrajectoryMaxima& Maxima() const { return maxima_; }
+
+ private:
+
+  const StoreCase& case_;
+  Vec3 p_A_cg_carriage_;
+  Vec3 carriage_angles_;  // yaw, pitch, roll
+  TimeHistory history_;
+  TrajectoryMaxima maxima_;
+};
+
+}  // namespace storesep::trajectory

@@ -1,0 +1,72 @@
+#pragma once
+// What one trajectory returns: a Ceres-style summary (status, message, key metrics) and the time
+// history on the output grid. Positions and velocities in the aircraft frame A (ξ forward,
+// η right, ζ down), angles in radians, SI units; channel names carry their unit.
+
+#include <string>
+#include <vector>
+
+namespace storesep::trajectory {
+
+/// How a trajectory ended. Physical outcomes are statuses, never exceptions.
+enum class TrajectoryStatus {
+  kReachedEndTime,  ///< integrated to the configured end time
+  kCleared,         ///< a clearance criterion ended it early (store clear of the aircraft)
+  kCollision,       ///< the store reached the airframe (or the contact margin)
+  kNonfiniteState,  ///< NaN or infinity in the state or the loads
+  kStepTooSmall,    ///< the adaptive step collapsed
+  kInvalidInput,    ///< the case could not be set up from its inputs
+  kInternalError,   ///< anything else (a bug): the message says what
+};
+
+/// "reached_end_time", "cleared", "collision", "nonfinite_state", "step_too_small",
+/// "invalid_input", "internal_error": the names written to results files.
+const char* TrajectoryStatusName(TrajectoryStatus status);
+
+/// Ejector end-of-stroke quantities (MIL-STD-2088 style): when the last foot leaves its stroke.
+struct EndOfStroke {
+  bool reached = false;
+  double t_s = 0.0;
+  double w_mps = 0.0;     ///< velocity of the moment center normal to the store axis, positive down (body z)
+  double q_radps = 0.0;   ///< pitch rate, positive nose up
+};
+
+/// One output channel on the common time grid.
+struct Channel {
+  std::string name;  ///< e.g. "dzeta_m", "dtheta_deg", "CN"
+  std::string unit;  ///< e.g. "m", "deg", "1"
+  std::vector<double> values;
+};
+
+struct TimeHistory {
+  std::vector<double> t_s;
+  std::vector<Channel> channels;
+  const Channel* Find(const std::string& name) const {
+    for (const auto& channel : channels) {
+      if (channel.name == name) return &channel;
+    }
+    return nullptr;
+  }
+};
+
+/// Extremes over the trajectory (absolute values of signed quantities keep their sign).
+struct TrajectoryMaxima {
+  double max_abs_dtheta_rad = 0.0;
+  double max_abs_dpsi_rad = 0.0;
+  double max_abs_dphi_rad = 0.0;
+  double max_abs_q_radps = 0.0;
+  double max_abs_r_radps = 0.0;
+};
+
+struct TrajectoryResult {
+  TrajectoryStatus status = TrajectoryStatus::kInternalError;
+  std::string message;
+  double t_end_s = 0.0;
+  int derivative_evaluations = 0;
+  int accepted_steps = 0;
+  EndOfStroke end_of_stroke;
+  TrajectoryMaxima maxima;
+  TimeHistory history;
+};
+
+}  // namespace storesep::trajectory

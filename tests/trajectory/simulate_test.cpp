@@ -1,0 +1,178 @@
+// Whole trajectories through SimulateTrajectory against closed forms: ejection and free fall in
+// (near) vacuum, constant-force ejector strokes, output-grid independence, integrator order.
+
+#include "engine/trajectory/simulate.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "engine/common/units.hpp"
+#include "engine/config/config_reader.hpp"
+#include "engine/config/json_file.hpp"
+
+namespace storesep::trajectory {
+namespace {
+
+using nlohmann::json;
+const std::filesystem::path kConfigs = std::filesystem::path(STORESEP_SOURCE_DIR) / "configs";
+constexpr double kG = units::kStandardGravity_mps2;
+
+json Bundled(const std::string& name) {
+  std::vector<std::string> errors;
+  return *config::ReadJsonFile(kConfigs / name, name, errors);
+}
+
+config::Configuration Parse(const json& document) {
+  config::Diagnostics diagnostics;
+  config::Configuration config = config::ParseConfiguration(document, diagnostics);
+  EXPECT_TRUE(diagnostics.Empty()) << diagnostics.Format("test").front();
+  return config;
+}
+
+/// The store alone in air so thin that its loads vanish: a ballistic body (level flight, g down).
+json Vacuum(json document) {
+  document["flight"]["density"] = 1e-15;
+  document["flight"]["alpha_deg"] = 0.0;
+  return document;
+}
+
+struct SimulatedRun {
+  StoreCase store_case;
+  TrajectoryResult result;
+};
+
+SimulatedRun Simulate(const json& document) {
+  const config::Configuration config = Parse(document);
+  const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, AirframeFlowOptionsFor(config));
+  StoreCase store_case = MakeStoreCase(config);
+  TrajectoryWorkspace workspace;
+  TrajectoryResult result = SimulateTrajectory(airframe, store_case, workspace);
+  return {std::move(store_case), std::move(result)};
+}
+
+const std::vector<double>& Channel(const TrajectoryResult& r, const std::string& name) {
+  const trajectory::Channel* channel = r.history.Find(name);
+  EXPECT_NE(channel, nullptr) << name;
+  return channel->values;
+}
+
+TEST(Simulate, EjectedStoreInVacuumFollowsTheParabola) {
+  json document = Vacuum(Bundled("store_alone.json"));
+  document["release"]["ejection_velocity"] = 10.0;  // ft/s
+  document["release"]["initial_drop"] = 0.625;
+  document["release"]["ejection_pitch_rate_deg_s"] = 0.0;
+  const SimulatedRun run = Simulate(document);
+  ASSERT_EQ(run.result.status, TrajectoryStatus::kReachedEndTime) << run.result.message;
+  const auto& t = run.result.history.t_s;
+  ASSERT_EQ(t.size(), 101u);
+  const auto& dzeta = Channel(run.result, "dzeta_m");
+  const auto& dxi = Channel(run.result, "dxi_m");
+  const auto& dtheta = Channel(run.result, "dtheta_deg");
+  const double v0 = 10.0 * 0.3048, drop = 0.625 * 0.3048;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    EXPECT_NEAR(dzeta[i], drop + v0 * t[i] + 0.5 * kG * t[i] * t[i], 1e-8) << "t = " << t[i];
+    EXPECT_NEAR(dxi[i], 0.0, 1e-9);
+    EXPECT_NEAR(dtheta[i], 0.0, 1e-9);
+  }
+}
+
+TEST(Simulate, ResultsDoNotDependOnTheOutputInterval) {
+  json coarse = Bundled("ter_sc.json");
+  coarse["trajectory"]["end_time_s"] = 0.3;
+  coarse["trajectory"]["output_interval_s"] = 0.02;
+  json fine = coarse;
+  fine["trajectory"]["output_interval_s"] = 0.005;
+  const SimulatedRun a = Simulate(coarse), b = Simulate(fine);
+  ASSERT_EQ(a.result.status, TrajectoryStatus::kReachedEndTime);
+  ASSERT_EQ(b.result.status, TrajectoryStatus::kReachedEndTime);
+  const auto& za = Channel(a.result, "dzeta_m");
+  const auto& zb = Channel(b.result, "dzeta_m");
+  const auto& ta = Channel(a.result, "dtheta_deg");
+  const auto& tb = Channel(b.result, "dtheta_deg");
+  for (std::size_t i = 0; i < za.size(); ++i) {
+    EXPECT_DOUBLE_EQ(za[i], zb[4 * i]);  // the integrator's steps do not see the output grid
+    EXPECT_DOUBLE_EQ(ta[i], tb[4 * i]);
+  }
+}
+
+TEST(Simulate, ConstantForceEjectorAtTheCenterOfMassGivesTheAnalyticStroke) {
+  json document = Vacuum(Bundled("store_alone.json"));
+  document["release"]["ejection_velocity"] = 0.0;
+  document["release"]["initial_drop"] = 0.0;
+  // Two equal feet 1 ft either side of the CG (mid-length, 4 ft): no pitching moment.
+  document["release"]["ejectors"] = json::parse(R"([
+      {"x_aft_of_nose": 3.0, "stroke": 0.3, "force": 2000.0},
+      {"x_aft_of_nose": 5.0, "stroke": 0.3, "force": 2000.0}])");
+  const SimulatedRun run = Simulate(document);
+  ASSERT_EQ(run.result.status, TrajectoryStatus::kReachedEndTime) << run.result.message;
+  const double mass = run.store_case.mass.mass();
+  const double acceleration = 2.0 * 2000.0 * units::kNewtonsPerPoundForce / mass + kG;
+  const double stroke = 0.3 * 0.3048;
+  const double t_stroke = std::sqrt(2.0 * stroke / acceleration);
+  ASSERT_TRUE(run.result.end_of_stroke.reached);
+  EXPECT_NEAR(run.result.end_of_stroke.t_s, t_stroke, 1e-9);
+  EXPECT_NEAR(run.result.end_of_stroke.w_mps, acceleration * t_stroke, 1e-7);
+  EXPECT_NEAR(run.result.end_of_stroke.q_radps, 0.0, 1e-9);
+  // After the stroke only gravity acts.
+  const auto& t = run.result.history.t_s;
+  const auto& dzeta = Channel(run.result, "dzeta_m");
+  const double tn = t.back();
+  const double expected = stroke + acceleration * t_stroke * (tn - t_stroke) + 0.5 * kG * (tn - t_stroke) * (tn - t_stroke);
+  EXPECT_NEAR(dzeta.back(), expected, 1e-7);
+}
+
+TEST(Simulate, UnequalEjectorFeetPitchTheStoreAsTheImpulseBalancePredicts) {
+  json document = Vacuum(Bundled("store_alone.json"));
+  document["release"]["ejection_velocity"] = 0.0;
+  document["release"]["initial_drop"] = 0.0;
+  // Aft foot pushes harder: nose up. Short strokes keep the rotation during the stroke small, so
+  // the small-angle solution (constant accelerations) holds to ~1e-4.
+  document["release"]["ejectors"] = json::parse(R"([
+      {"x_aft_of_nose": 3.0, "stroke": 0.2, "force": 1500.0},
+      {"x_aft_of_nose": 5.0, "stroke": 0.2, "force": 2500.0}])");
+  const SimulatedRun run = Simulate(document);
+  ASSERT_EQ(run.result.status, TrajectoryStatus::kReachedEndTime) << run.result.message;
+  const double m = run.store_case.mass.mass();
+  const double iyy = run.store_case.mass.I_O_B()(1, 1);
+  const double lbf = units::kNewtonsPerPoundForce, arm = 0.3048;
+  const double a = (1500.0 + 2500.0) * lbf / m + kG;
+  const double alpha = (2500.0 - 1500.0) * lbf * arm / iyy;  // nose-up angular acceleration
+  // Feet travel z - d sin(theta): the aft foot (d = -arm) ends its stroke first.
+  const double stroke = 0.2 * 0.3048;
+  const double t_aft = std::sqrt(2.0 * stroke / (a + arm * alpha));
+  ASSERT_TRUE(run.result.end_of_stroke.reached);
+  // The last foot (forward) then carries on alone; check the first event and the sign of q.
+  EXPECT_GT(run.result.end_of_stroke.t_s, t_aft);
+  EXPECT_GT(run.result.end_of_stroke.q_radps, 0.9 * alpha * t_aft);
+  const auto& q = Channel(run.result, "q_degps");
+  EXPECT_GT(q.back(), 0.0);
+}
+
+TEST(Simulate, IntegratorErrorFallsWithTheTolerance) {
+  // Store under the wing with its full loads: compare the state at 0.5 s against a tight run.
+  json base = Bundled("single_sc_unfinned.json");
+  base["trajectory"]["end_time_s"] = 0.5;
+  base["trajectory"]["output_interval_s"] = 0.5;
+  const auto final_pitch = [&](double rtol) {
+    json document = base;
+    document["trajectory"]["relative_tolerance"] = rtol;
+    document["trajectory"]["absolute_tolerance"] = rtol * 1e-2;
+    const SimulatedRun run = Simulate(document);
+    EXPECT_EQ(run.result.status, TrajectoryStatus::kReachedEndTime);
+    return std::make_pair(Channel(run.result, "dtheta_deg").back(), Channel(run.result, "dzeta_m").back());
+  };
+  const auto reference = final_pitch(1e-12);
+  const auto loose = final_pitch(1e-5);
+  const auto tight = final_pitch(1e-8);
+  const double error_loose = std::abs(loose.first - reference.first) + std::abs(loose.second - reference.second);
+  const double error_tight = std::abs(tight.first - reference.first) + std::abs(tight.second - reference.second);
+  // Error per unit tolerance stays bounded: three decades of tolerance buy at least two of error.
+  EXPECT_LT(error_tight, 1e-2 * error_loose) << error_loose << " -> " << error_tight;
+  EXPECT_LT(error_loose, 1e-2);
+}
+
+}  // namespace
+}  // namespace storesep::trajectory
