@@ -18,7 +18,3 @@ storesep_add_test(NAME flow_prandtl_glauert_test
   SOURCES prandtl_glauert_test.cpp
   LIBS storesep::flow
   LABELS verification)
-  LIBS storesep::flow
-  LABELS verification)
-  LIBS storesep::flow
-  LABELS verification)
