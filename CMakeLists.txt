@@ -20,6 +20,7 @@ include(cmake/StoresepOptions.cmake)
 include(cmake/StoresepDependencies.cmake)
 
 add_subdirectory(engine)
+add_subdirectory(sweep)
 add_subdirectory(tools)
 
 if(STORESEP_BUILD_TESTS)

@@ -1,4 +1,6 @@
 # Google Benchmark programs (not run as tests).
+add_executable(vortex_bench vortex_bench.cpp)
+target_link_libraries(vortex_bench PRIVATE storesep::flow benchmark::benchmark storesep::compile_options)
 add_executable(dynamics_bench dynamics_bench.cpp)
 target_link_libraries(dynamics_bench PRIVATE storesep::dynamics benchmark::benchmark storesep::compile_options)
 add_executable(empennage_bench empennage_bench.cpp)
@@ -8,3 +10,11 @@ target_link_libraries(point_source_bench PRIVATE storesep::flow benchmark::bench
 add_executable(trajectory_bench trajectory_bench.cpp)
 target_link_libraries(trajectory_bench PRIVATE storesep::trajectory storesep::config benchmark::benchmark storesep::compile_options)
 target_compile_definitions(trajectory_bench PRIVATE STORESEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(source_doublet_bench source_doublet_bench.cpp)
+target_link_libraries(source_doublet_bench PRIVATE storesep::loads benchmark::benchmark storesep::compile_options)
+add_executable(sweep_bench sweep_bench.cpp)
+target_link_libraries(sweep_bench PRIVATE storesep::sweep benchmark::benchmark storesep::compile_options)
+target_compile_definitions(sweep_bench PRIVATE STORESEP_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(wing_pylon_bench wing_pylon_bench.cpp)
+target_link_libraries(wing_pylon_bench PRIVATE storesep::flow storesep::config benchmark::benchmark storesep::compile_options)
+target_compile_definitions(wing_pylon_bench PRIVATE STORESEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

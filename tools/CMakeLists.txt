@@ -1,11 +1,15 @@
 # Command-line entry point and its subcommands (CLI11 lives here, nowhere in engine/).
 add_library(storesep_cli
+  storesep/plan_command.cpp
   storesep/points_csv.cpp
   storesep/run_command.cpp
   storesep/survey_flow_command.cpp
+  storesep/survey_wing_command.cpp
+  storesep/sweep_command.cpp
   storesep/validate_command.cpp
 )
 add_library(storesep::cli ALIAS storesep_cli)
+target_link_libraries(storesep_cli PUBLIC storesep::sweep)
 target_link_libraries(storesep_cli PUBLIC storesep::config storesep::flow storesep::trajectory PRIVATE storesep::compile_options)
 
 add_executable(storesep storesep/main.cpp)

@@ -1,11 +1,20 @@
 # Singularities (point sources, horseshoe vortices, source strips), body source fitting,
 # wing-pylon lattice solve, AirframeFlow. Links Eigen and Boost.Math only.
 add_library(storesep_flow
+  horseshoe_vortex.cpp
+  source_strip.cpp
+  source_strip_report.cpp
   point_sources.cpp
   dividing_streamline.cpp
   body_source_fit.cpp
   beskin_upwash.cpp
   airframe_flow.cpp
+  wing_pylon_layout.cpp
+  wing_pylon_thickness.cpp
+  wing_pylon_boundary.cpp
+  wing_pylon_solution.cpp
+  wing_pylon_loads.cpp
+  wing_pylon_field.cpp
 )
 add_library(storesep::flow ALIAS storesep_flow)
 target_link_libraries(storesep_flow PUBLIC storesep::geometry storesep::common PRIVATE storesep::compile_options)

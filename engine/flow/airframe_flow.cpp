@@ -23,6 +23,9 @@ const char* FlowComponentName(FlowComponent component) {
     case FlowComponent::kRacks: return "racks";
     case FlowComponent::kStores: return "stores";
     case FlowComponent::kBeskin: return "beskin";
+    case FlowComponent::kWingVortices: return "wing";
+    case FlowComponent::kWingThickness: return "wing_thickness";
+    case FlowComponent::kPylonThickness: return "pylon_thickness";
   }
   return "";
 }
@@ -35,6 +38,14 @@ std::optional<FlowComponent> FlowComponentFromName(const std::string& name) {
 }
 
 AirframeFlow AirframeFlow::Build(const geometry::AirframeDescription& airframe, const AirframeFlowOptions& options) {
+  return Build(airframe, options, nullptr);
+}
+
+AirframeFlow AirframeFlow::Build(const geometry::AirframeDescription& airframe, const AirframeFlowOptions& options,
+                                 std::shared_ptr<const WingPylonSolution> wing_pylon) {
+  if (wing_pylon && wing_pylon->Stretch().Mach() != options.mach) {
+    throw std::invalid_argument("AirframeFlow: the wing-pylon solution was solved for another Mach number");
+  }
   AirframeFlow flow(options);
   const MachStretch& stretch = flow.stretch_;
 
@@ -63,11 +74,36 @@ AirframeFlow AirframeFlow::Build(const geometry::AirframeDescription& airframe, 
     if (options.store_under_fuselage) flow.beskin_fuselage_ = fit_of(airframe.fuselage->shape).first;
   }
   for (const auto& rack : airframe.racks) place("rack " + rack.name, rack.shape, rack.placement, flow.racks_);
+  // The released store stays in the wing-pylon boundary condition (wing_pylon_solution.hpp).
+  std::vector<PointSourceSet> released;
   for (const auto& store : airframe.stores) {
-    if (store.name == options.released_store) continue;
     const auto type = airframe.store_types.find(store.type);
     if (type == airframe.store_types.end()) throw std::invalid_argument("AirframeFlow: no store type \"" + store.type + "\"");
+    if (store.name == options.released_store) {
+      const auto& [profile, fit] = fit_of(type->second.shape);
+      released.push_back(fit.Placed(stretch.ToIncompressible(store.placement.p_A_nose_A),
+                                    stretch.StretchDirection(store.placement.AftAxis_A())));
+      continue;
+    }
     place("store " + store.name, type->second.shape, store.placement, flow.stores_);
+  }
+
+  const geometry::BodyProfile* fuselage = airframe.fuselage ? fit_of(airframe.fuselage->shape).first.get() : nullptr;
+  if (airframe.wing && !options.store_under_fuselage) {
+    if (!wing_pylon) {
+      std::vector<const PointSourceSet*> bodies;
+      for (const auto* set : {&flow.fuselage_, &flow.racks_, &flow.stores_, &released}) {
+        for (const PointSourceSet& body : *set) bodies.push_back(&body);
+      }
+      wing_pylon = std::make_shared<const WingPylonSolution>(WingPylonSolution::Solve(
+          AssembleWingPylonProblem(*airframe.wing, airframe.pylons, fuselage, bodies, options.mach, options.wing_pylon)));
+    }
+    flow.wing_pylon_ = WingPylonField(std::move(wing_pylon), options.alpha_rad);
+  } else {
+    // Report 5.1: the wing and what hangs from it are ignored; a fuselage pylon's volume is not.
+    auto strips = std::make_shared<ThicknessStrips>(
+        LayOutThicknessStrips(nullptr, airframe.pylons, fuselage, stretch, options.wing_pylon.thickness));
+    if (!strips->pylon.empty()) flow.wing_pylon_ = WingPylonField(std::move(strips));
   }
   return flow;
 }
@@ -78,13 +114,19 @@ const std::vector<PointSourceSet>& AirframeFlow::Sources(FlowComponent component
     case FlowComponent::kFuselage: return fuselage_;
     case FlowComponent::kRacks: return racks_;
     case FlowComponent::kStores: return stores_;
-    case FlowComponent::kBeskin: return kNone;
+    case FlowComponent::kBeskin:
+    case FlowComponent::kWingVortices:
+    case FlowComponent::kWingThickness:
+    case FlowComponent::kPylonThickness: return kNone;
   }
   return kNone;
 }
 
 bool AirframeFlow::Includes(FlowComponent component) const {
   if (component == FlowComponent::kBeskin) return beskin_fuselage_ != nullptr;
+  if (component == FlowComponent::kWingVortices) return wing_pylon_.HasVortices();
+  if (component == FlowComponent::kWingThickness) return wing_pylon_.HasWingThickness();
+  if (component == FlowComponent::kPylonThickness) return wing_pylon_.HasPylonThickness();
   return !Sources(component).empty();
 }
 
@@ -93,6 +135,9 @@ void AirframeFlow::AddIncompressible(FlowComponent component, const Vec3Batch& p
     if (beskin_fuselage_) AddBeskinUpwash(*beskin_fuselage_, stretch_, options_.alpha_rad, p_I, u_I);
     return;
   }
+  if (component == FlowComponent::kWingVortices) return wing_pylon_.AddVortexVelocity(p_I, u_I);
+  if (component == FlowComponent::kWingThickness) return wing_pylon_.AddWingThicknessVelocity(p_I, u_I);
+  if (component == FlowComponent::kPylonThickness) return wing_pylon_.AddPylonThicknessVelocity(p_I, u_I);
   for (const PointSourceSet& body : Sources(component)) body.AddInducedVelocity(p_I, u_I);
 }
 

@@ -3,8 +3,10 @@
 // fuselage nose). The AirframeFlow is the perturbation velocity the parent aircraft induces
 // anywhere, with the released store removed (report section 2, "primary interference"):
 // fuselage, racks and the other carried stores as point sources (report 4.1, 4.3), Beskin
-// upwash for stores under the fuselage (eq 39), evaluated in the stretched space (eq 1) and
-// mapped back to compressible velocities (eq 36).
+// upwash for stores under the fuselage (eq 39), the wing-pylon vortex lattice (report 4.2.2) and
+// the wing and pylon thickness strips (4.2.3), evaluated in the stretched space (eq 1) and mapped
+// back to compressible velocities (eq 36). For a store under the fuselage the wing (its lattice,
+// its thickness and its pylons) is ignored (report 5.1); fuselage-mounted pylons keep their thickness.
 //
 // Thread safety: immutable after Build; Velocity() may be called concurrently from many threads,
 // each with its own Workspace.
@@ -19,16 +21,22 @@
 #include "engine/flow/body_source_fit.hpp"
 #include "engine/flow/point_sources.hpp"
 #include "engine/flow/prandtl_glauert.hpp"
+#include "engine/flow/wing_pylon_field.hpp"
+#include "engine/flow/wing_pylon_solution.hpp"
 #include "engine/geometry/airframe_description.hpp"
 #include "engine/geometry/body_profile.hpp"
 
 namespace storesep::flow {
 
 /// The parts of the airframe field, evaluable one at a time for diagnostics.
-enum class FlowComponent { kFuselage, kRacks, kStores, kBeskin };
-inline constexpr std::array kAllFlowComponents = {FlowComponent::kFuselage, FlowComponent::kRacks,
-                                                  FlowComponent::kStores, FlowComponent::kBeskin};
-/// "fuselage", "racks", "stores", "beskin": the names `storesep survey flow --components` takes.
+/// kWingVortices is the whole wing-pylon lattice (wing and pylon horseshoes, both sides).
+enum class FlowComponent { kFuselage, kRacks, kStores, kBeskin, kWingVortices, kWingThickness, kPylonThickness };
+inline constexpr std::array kAllFlowComponents = {FlowComponent::kFuselage,      FlowComponent::kRacks,
+                                                  FlowComponent::kStores,        FlowComponent::kBeskin,
+                                                  FlowComponent::kWingVortices,  FlowComponent::kWingThickness,
+                                                  FlowComponent::kPylonThickness};
+/// "fuselage", "racks", "stores", "beskin", "wing", "wing_thickness", "pylon_thickness": the names
+/// `storesep survey flow --components` takes.
 const char* FlowComponentName(FlowComponent component);
 std::optional<FlowComponent> FlowComponentFromName(const std::string& name);
 
@@ -42,6 +50,7 @@ struct AirframeFlowOptions {
   /// geometry::IsCarriedUnderFuselage of the released store.
   bool store_under_fuselage = false;
   SourceFitParams source_fit;  ///< placement defaults; each shape's own "sources" override them
+  WingPylonOptions wing_pylon;  ///< lattice core and thickness-strip resolution
 };
 
 /// One fitted body and how well its sources reproduce it.
@@ -61,7 +70,14 @@ class AirframeFlow {
   /// Fits every distinct body shape once at this Mach number and places the sources of the
   /// fuselage, racks and the stores other than the released one.
   /// Throws std::invalid_argument if a referenced shape is missing or a fit is impossible.
+  /// The wing-pylon lattice is solved here (its boundary condition sees every carried store,
+  /// wing_pylon_solution.hpp) unless the wing is ignored (options.store_under_fuselage).
   static AirframeFlow Build(const geometry::AirframeDescription& airframe, const AirframeFlowOptions& options);
+  /// The same, reusing a wing-pylon solution solved for this airframe at options.mach (one per
+  /// Mach number serves every alpha and every released store). Null: solve it here.
+  /// Throws std::invalid_argument if its Mach number differs from options.mach.
+  static AirframeFlow Build(const geometry::AirframeDescription& airframe, const AirframeFlowOptions& options,
+                            std::shared_ptr<const WingPylonSolution> wing_pylon);
 
   /// Compressible perturbation velocity per unit free-stream speed at points p_A (m), in A,
   /// summed over all components present. Precondition: u_A.size() == p_A.size().
@@ -76,6 +92,8 @@ class AirframeFlow {
   const std::vector<BodyFitSummary>& BodyFits() const { return fits_; }
   /// Point sources of one component, placed in the stretched frame I.
   const std::vector<PointSourceSet>& Sources(FlowComponent component) const;
+  /// The wing-pylon vortices and thickness strips at this alpha (empty when absent or ignored).
+  const WingPylonField& WingPylon() const { return wing_pylon_; }
 
  private:
   AirframeFlow(AirframeFlowOptions options) : options_(std::move(options)), stretch_(options_.mach) {}
@@ -86,6 +104,7 @@ class AirframeFlow {
   std::vector<PointSourceSet> fuselage_, racks_, stores_;
   std::shared_ptr<const geometry::BodyProfile> beskin_fuselage_;  // set when the Beskin term applies
   std::vector<BodyFitSummary> fits_;
+  WingPylonField wing_pylon_;
 };
 
 }  // namespace storesep::flow

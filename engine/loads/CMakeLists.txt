@@ -5,6 +5,8 @@ add_library(storesep_loads
   elliptic_near_unit_modulus.cpp
   fin_lift_slope.cpp
   store_flow.cpp
+  source_doublet_body.cpp
+  source_doublet_selection.cpp
   empennage_span_loading.cpp
   empennage_sampling.cpp
   empennage_loads.cpp

@@ -19,7 +19,8 @@ std::vector<Vec3> FinPoints(const StoreCase& store_case) {
 }  // namespace
 
 StoreAerodynamics::StoreAerodynamics(const StoreCase& store_case)
-    : case_(store_case), sampler_(store_case.stations, store_case.reference.moment_center_m, FinPoints(store_case)) {}
+    : case_(store_case),
+      sampler_(store_case.body_loads->Stations(), store_case.reference.moment_center_m, FinPoints(store_case)) {}
 
 AerodynamicLoads StoreAerodynamics::Evaluate(const flow::AirframeFlow& airframe, const dynamics::RigidBodyState& state,
                                              AerodynamicsWorkspace& workspace) const {
@@ -42,7 +43,11 @@ AerodynamicLoads StoreAerodynamics::Evaluate(const flow::AirframeFlow& airframe,
   const loads::StoreVelocities& v = workspace.velocities;
 
   AerodynamicLoads out;
-  out.body = loads::ComputeBodyLoads(case_.stations, v.axis, case_.reference, case_.crossflow_drag_coefficient);
+  if (case_.body_loads->SourceDoublet() && workspace.body.u_star.size() != case_.body_loads->Stations().size()) {
+    workspace.body = case_.body_loads->MakeWorkspace();
+  }
+  out.body = case_.body_loads->Compute(v.axis, v.axis_u_star, case_.reference, case_.crossflow_drag_coefficient,
+                                       workspace.body);
   out.free_stream_speed_mps = v.free_stream_speed_mps;
   if (case_.empennage) {
     const double roll_rate_nd = state.w_AB_B.x() * case_.reference.length_m / v.free_stream_speed_mps;

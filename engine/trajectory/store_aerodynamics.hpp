@@ -28,6 +28,7 @@ struct AerodynamicLoads {
 struct AerodynamicsWorkspace {
   loads::StoreFlowWorkspace flow;
   loads::StoreVelocities velocities;
+  loads::SourceDoubletWorkspace body;
 };
 
 class StoreAerodynamics {

@@ -60,7 +60,8 @@ StoreCase MakeStoreCase(const config::Configuration& config) {
 
   const double separation_m =
       type.separation.use_hopkins ? loads::HopkinsSeparationStation(profile) : type.separation.x_over_length * profile.Length();
-  loads::BodyStations stations = loads::MakeBodyStations(profile, separation_m, config.trajectory.body_stations);
+  auto body_loads = std::make_shared<const loads::SelectedBodyLoads>(
+      type.body_loads, profile, loads::MakeBodyStations(profile, separation_m, config.trajectory.body_stations));
   const double a_max = profile.MaxRadius();
   const loads::ReferenceGeometry reference{std::numbers::pi * a_max * a_max, 2.0 * a_max,
                                            type.mass.moment_center_aft_of_nose_m};
@@ -102,7 +103,7 @@ StoreCase MakeStoreCase(const config::Configuration& config) {
                    ResolveFlight(config.flight),
                    dynamics::MassProperties::AboutMomentCenter(type.mass.mass_kg, type.mass.p_O_cg_B, type.mass.inertia_O_B),
                    std::move(profile),
-                   std::move(stations),
+                   std::move(body_loads),
                    reference,
                    type.axial_force_coefficient,
                    type.crossflow_drag_coefficient,

@@ -3,6 +3,7 @@
 // inputs (store loads frame S), ejectors and the initial state in the aircraft frame A. Built
 // from a configuration once per run; immutable afterwards.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "engine/loads/body_stations.hpp"
 #include "engine/loads/empennage_loads.hpp"
 #include "engine/loads/load_coefficients.hpp"
+#include "engine/loads/source_doublet_selection.hpp"
 
 namespace storesep::trajectory {
 
@@ -48,7 +50,9 @@ struct StoreCase {
   FlightState flight;
   dynamics::MassProperties mass;
   geometry::BodyProfile profile;
-  loads::BodyStations stations;
+  /// Slender-body or source-doublet body loads (per store type, `/store_types/*/body_loads`),
+  /// with the axial stations they use.
+  std::shared_ptr<const loads::SelectedBodyLoads> body_loads;
   loads::ReferenceGeometry reference;
   double axial_force_coefficient = 0.0;
   double crossflow_drag_coefficient = 0.0;

@@ -74,7 +74,7 @@ TEST(SurveyFlow, BadPointsAndComponentsAreInvalidInput) {
   request.components = {"fuselage", "tail"};
   err.str("");
   EXPECT_EQ(RunSurveyFlow(request, out, err), 2);
-  EXPECT_EQ(err.str(), "--components: unknown component \"tail\" (known: fuselage, racks, stores, beskin)\n");
+  EXPECT_EQ(err.str(), "--components: unknown component \"tail\" (known: fuselage, racks, stores, beskin, wing, wing_thickness, pylon_thickness)\n");
 }
 
 }  // namespace

@@ -18,3 +18,11 @@ storesep_add_test(NAME flow_prandtl_glauert_test
   SOURCES prandtl_glauert_test.cpp
   LIBS storesep::flow
   LABELS verification)
+storesep_add_test(NAME flow_horseshoe_vortex_test
+  SOURCES horseshoe_vortex_test.cpp
+  LIBS storesep::flow
+  LABELS verification)
+storesep_add_test(NAME flow_source_strip_test
+  SOURCES source_strip_test.cpp
+  LIBS storesep::flow
+  LABELS verification)

@@ -3,3 +3,16 @@ storesep_add_test(NAME flow_airframe_flow_test
   SOURCES airframe_flow_test.cpp
   LIBS storesep::flow storesep::config
   LABELS verification)
+# Wing-pylon vortex lattice and thickness strips (report 4.2.2-4.2.3).
+storesep_add_test(NAME flow_wing_pylon_lattice_test
+  SOURCES wing_pylon_lattice_test.cpp
+  LIBS storesep::flow storesep::config
+  LABELS verification)
+storesep_add_test(NAME flow_wing_pylon_flow_test
+  SOURCES wing_pylon_flow_test.cpp
+  LIBS storesep::flow storesep::config
+  LABELS verification)
+storesep_add_test(NAME cli_survey_wing_test
+  SOURCES wing_pylon_survey_test.cpp
+  LIBS storesep::cli
+  LABELS end_to_end)

@@ -24,3 +24,11 @@ storesep_add_test(NAME loads_store_flow_test
   LIBS storesep::loads storesep::config storesep::dynamics
   LABELS verification)
 
+storesep_add_test(NAME loads_source_doublet_test
+  SOURCES source_doublet_test.cpp
+  LIBS storesep::loads
+  LABELS verification)
+storesep_add_test(NAME loads_source_doublet_kernels_test
+  SOURCES source_doublet_kernels_test.cpp
+  LIBS storesep::loads
+  LABELS unit verification)

@@ -2,3 +2,8 @@ storesep_add_test(NAME trajectory_simulate_test
   SOURCES simulate_test.cpp
   LIBS storesep::trajectory storesep::config
   LABELS verification)
+
+storesep_add_test(NAME trajectory_store_aerodynamics_test
+  SOURCES store_aerodynamics_test.cpp
+  LIBS storesep::trajectory storesep::config
+  LABELS verification)

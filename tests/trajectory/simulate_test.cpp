@@ -151,6 +151,22 @@ TEST(Simulate, UnequalEjectorFeetPitchTheStoreAsTheImpulseBalancePredicts) {
   EXPECT_GT(q.back(), 0.0);
 }
 
+TEST(Simulate, SourceDoubletBodyLoadsFlyLikeSlenderBodyAtSmallAngles) {
+  json slender = Bundled("single_sc_unfinned.json");
+  slender["trajectory"]["end_time_s"] = 0.3;
+  json refined = slender;
+  refined["store_types"]["Sc"]["body_loads"] = "source_doublet";
+  const SimulatedRun a = Simulate(slender), b = Simulate(refined);
+  ASSERT_EQ(b.result.status, TrajectoryStatus::kReachedEndTime) << b.result.message;
+  const double pitch_slender = Channel(a.result, "dtheta_deg").back();
+  const double pitch_refined = Channel(b.result, "dtheta_deg").back();
+  // Both pitch the unstable store nose up; App. III spreads the nose load onto the cylinder and
+  // lowers the destabilising moment (tests/loads: 0.86 of slender theory for Sc), so it pitches less.
+  EXPECT_GT(pitch_refined, 0.0);
+  EXPECT_LT(pitch_refined, pitch_slender);
+  EXPECT_GT(pitch_refined, 0.5 * pitch_slender);
+}
+
 TEST(Simulate, IntegratorErrorFallsWithTheTolerance) {
   // Store under the wing with its full loads: compare the state at 0.5 s against a tight run.
   json base = Bundled("single_sc_unfinned.json");

@@ -5,10 +5,15 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 
+#include "tools/storesep/plan_command.hpp"
 #include "tools/storesep/run_command.hpp"
 #include "tools/storesep/survey_flow_command.hpp"
+#include "tools/storesep/survey_wing_command.hpp"
+#include "tools/storesep/sweep_command.hpp"
 #include "tools/storesep/validate_command.hpp"
 
 namespace {
@@ -40,12 +45,32 @@ int main(int argc, char** argv) {
   survey_flow->add_option("--components", flow_request.components, "Only these components (comma-separated)")
       ->delimiter(',');
   survey_flow->add_flag("--json", flow_request.json, "Print one JSON object");
+  storesep::cli::SurveyWingRequest wing_request;
+  CLI::App* survey_wing = survey->add_subcommand("wing", "Lift and load distributions of the wing-pylon vortex lattice");
+  survey_wing->add_option("config", wing_request.config_file, "Configuration JSON file")->required();
+  survey_wing->add_option("--mach", wing_request.mach, "Mach number (default: the config's)");
+  survey_wing->add_option("--alpha-deg", wing_request.alpha_deg, "Aircraft angle of attack, degrees (default: the config's)");
+  survey_wing->add_flag("--json", wing_request.json, "Print one JSON object");
 
   storesep::cli::RunRequest run_request;
   CLI::App* run = app.add_subcommand("run", "One trajectory of the configuration's released store");
   run->add_option("config", run_request.config_file, "Configuration JSON file")->required();
   run->add_option("-o,--output", run_request.output_file, "Write the time history (.csv)");
   run->add_flag("--json", run_request.json, "Print the summary and history as one JSON object");
+
+  std::string plan_spec;
+  bool plan_json = false;
+  CLI::App* plan = app.add_subcommand("plan", "Expand a study spec into its run table without running it");
+  plan->add_option("spec", plan_spec, "Study spec JSON file")->required();
+  plan->add_flag("--json", plan_json, "Print the plan as one JSON object");
+
+  storesep::cli::SweepRequest sweep_request;
+  sweep_request.software_version = STORESEP_VERSION;
+  sweep_request.build_type = STORESEP_BUILD_TYPE;
+  CLI::App* sweep = app.add_subcommand("sweep", "Run a study (or resume an interrupted one) into an HDF5 file");
+  sweep->add_option("spec", sweep_request.spec_file, "Study spec JSON file")->required();
+  sweep->add_option("-o,--output", sweep_request.output, "Results file (.h5)")->required();
+  sweep->add_option("--threads", sweep_request.threads, "Worker threads (default: all cores)");
 
   try {
     app.parse(argc, argv);
@@ -55,8 +80,11 @@ int main(int argc, char** argv) {
 
   try {
     if (*validate) return storesep::cli::RunValidate(validate_files, std::cout, std::cerr);
+    if (*plan) return storesep::cli::RunPlan(plan_spec, plan_json, std::cout, std::cerr);
+    if (*sweep) return storesep::cli::RunSweep(sweep_request, std::cout, std::cerr, isatty(STDERR_FILENO) != 0);
     if (*run) return storesep::cli::RunTrajectory(run_request, std::cout, std::cerr);
     if (*survey_flow) return storesep::cli::RunSurveyFlow(flow_request, std::cout, std::cerr);
+    if (*survey_wing) return storesep::cli::RunSurveyWing(wing_request, std::cout, std::cerr);
   } catch (const std::exception& error) {
     std::cerr << "storesep: internal error: " << error.what() << '\n';
     return kExitInternalError;

@@ -1,0 +1,77 @@
+// Sweep executor throughput with the free-fall stand-in trajectory (parallel overhead on 1 and 2
+// threads), optionally with a synthetic per-run cost, and the time to build one AirframeFlow.
+//   build/bench/sweep_bench --benchmark_filter=Executor
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+#include <benchmark/benchmark.h>
+
+#include "engine/config/config_reader.hpp"
+#include "sweep/executor.hpp"
+#include "sweep/free_fall_run.hpp"
+#include "sweep/planner.hpp"
+
+namespace storesep::sweep {
+namespace {
+
+const std::filesystem::path kSource(STORESEP_BENCH_SOURCE_DIR);
+
+class NullSink : public RunSink {
+ public:
+  void Accept(const RunOutcome& outcome) override { checksum_ += outcome.result.t_end_s; }
+  double checksum_ = 0.0;
+};
+
+StudyPlan BenchPlan(int samples) {
+  const auto folder = std::filesystem::temp_directory_path() / "storesep_sweep_bench";
+  std::filesystem::create_directories(folder);
+  const nlohmann::json spec = {
+      {"base", {{"config", (kSource / "configs/single_sc_finned.json").string()}}},
+      {"monte_carlo", {{"samples", samples}, {"seed", 1},
+                       {"dispersions", {{{"parameter", "ejection_velocity"}, {"normal", {{"mean", 10.0}, {"stddev", 1.0}}}},
+                                        {{"parameter", "cg_x"}, {"uniform", {{"min", -0.1}, {"max", 0.1}}}}}}}},
+      {"outputs", {{"output_interval_s", 0.01}}}};
+  std::ofstream(folder / "spec.json") << spec.dump();
+  auto load = LoadStudySpec(folder / "spec.json", "spec.json");
+  if (!load.spec) throw std::runtime_error(load.errors.front());
+  return PlanStudy(*load.spec);
+}
+
+// Arguments: threads, synthetic work per run in microseconds (a stand-in for the trajectory's cost).
+void BM_ExecutorFreeFall(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const auto work = std::chrono::microseconds(state.range(1));
+  static const StudyPlan plan = BenchPlan(2000);
+  static const auto flow = BuildAirframeFlow(*MaterializeRun(plan, plan.runs[0]).configuration);
+  const FlowBuilder shared = [](const config::Configuration&) { return flow; };
+  const RunFunctionFactory make_run = [work] {
+    return RunFunction([work](const config::Configuration& c, const flow::AirframeFlow& f) {
+      const auto until = std::chrono::steady_clock::now() + work;
+      while (std::chrono::steady_clock::now() < until) {
+      }
+      return FreeFallTrajectory(c, f);
+    });
+  };
+  NullSink sink;
+  ExecutorOptions options;
+  options.threads = threads;
+  for (auto _ : state) ExecuteRuns(plan, {}, make_run, shared, sink, options);
+  benchmark::DoNotOptimize(sink.checksum_);
+  state.counters["runs_per_s"] =
+      benchmark::Counter(static_cast<double>(plan.runs.size()) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ExecutorFreeFall)->Args({1, 0})->Args({2, 0})->Args({1, 500})->Args({2, 500})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_AirframeFlowBuild(benchmark::State& state) {
+  const auto loaded = config::LoadConfiguration(kSource / "configs/single_sc_finned.json");
+  for (auto _ : state) benchmark::DoNotOptimize(BuildAirframeFlow(*loaded.configuration));
+}
+BENCHMARK(BM_AirframeFlowBuild)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace storesep::sweep
+
+BENCHMARK_MAIN();

@@ -1,0 +1,30 @@
+#include "engine/flow/wing_pylon_boundary.hpp"
+
+#include <cassert>
+#include <cmath>
+
+namespace storesep::flow {
+
+BoundaryConditionRhs AssembleBoundaryConditions(const WingPylonLattice& lattice, const MachStretch& stretch,
+                                                const Vec3Batch& external_velocity_I) {
+  assert(external_velocity_I.size() == lattice.size());
+  const Eigen::Index n = lattice.size();
+  const double beta = stretch.Beta();
+  BoundaryConditionRhs rhs{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
+  for (Eigen::Index v = 0; v < n; ++v) {
+    const LatticeElement& element = lattice.elements[static_cast<std::size_t>(v)];
+    const Vec3 u_i = external_velocity_I(v);
+    const double normal_wash = lattice.normals_I(v).dot(u_i);
+    if (element.surface == LatticeSurface::kWing) {
+      const double cos_phi = std::cos(element.dihedral_rad);
+      const double alpha_l = beta * element.local_incidence_rad;
+      rhs.alpha_independent(v) = alpha_l * cos_phi - normal_wash - alpha_l * u_i.x() * cos_phi;
+      rhs.per_unit_alpha(v) = beta * cos_phi;
+    } else {
+      rhs.alpha_independent(v) = -normal_wash;
+    }
+  }
+  return rhs;
+}
+
+}  // namespace storesep::flow

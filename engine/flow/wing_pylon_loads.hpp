@@ -1,0 +1,58 @@
+#pragma once
+// Aircraft frame A (ξ forward, η right, ζ down): lift and side loads of the solved wing-pylon
+// lattice by Kutta-Joukowski on the bound legs, both panels. Dimensionless coefficients.
+//
+// Compressibility: the potential of the physical flow is phi = phi' / beta (prandtl_glauert.hpp),
+// so the physical circulation of a horseshoe is Gamma = Gamma' / beta, and the load per unit
+// length of a bound leg is rho V Gamma (linearised Kutta-Joukowski, unchanged by the stretch since
+// the lateral and vertical projections of a leg are not stretched). This reproduces
+// CL_alpha(M) = CL_alpha'(stretched wing) / beta, the Prandtl-Glauert rule.
+//
+// Thread safety: pure functions.
+
+#include <vector>
+
+#include "engine/flow/wing_pylon_solution.hpp"
+#include "engine/geometry/aircraft_description.hpp"
+
+namespace storesep::flow {
+
+/// Reference area: the trapezoidal planform of both panels projected on the ζ = const plane,
+/// including the part inside the fuselage (stations from the root y = 0), S = 2 int_0^s c dy (m^2).
+double WingReferenceArea(const geometry::WingDescription& wing);
+
+/// Reference chord: the mean geometric chord S / (2 s) (m).
+double WingReferenceChord(const geometry::WingDescription& wing);
+
+struct WingLift {
+  double cl = 0.0;                ///< CL at the requested alpha
+  double cl_alpha_per_rad = 0.0;  ///< dCL/dalpha (1/rad), from Gamma_1
+  double cl_at_zero_alpha = 0.0;  ///< from Gamma_0 (camber, twist, incidence, interference)
+};
+
+/// CL = (4 / S) sum over the left-panel and left-pylon horseshoes of (Gamma_k / V) dη_k, dη_k the
+/// lateral projection of the bound leg (the pylon's is zero): the lift of both panels, normal
+/// to the free stream, at the compressible alpha (rad).
+WingLift CalcWingLift(const WingPylonSolution& solution, const geometry::WingDescription& wing, double alpha_rad);
+
+/// One spanwise station of the left panel: y / s at the column mid-span and the section load
+/// c c_l / c_ref = 2 (sum of the column's Gamma) / (V c_ref), c_ref = WingReferenceChord.
+struct SpanLoadPoint {
+  double eta_over_s = 0.0;  ///< |η| / s, 0 at the root, 1 at the tip
+  double cc_l_over_cref = 0.0;
+};
+std::vector<SpanLoadPoint> CalcSpanLoad(const WingPylonSolution& solution, const geometry::WingDescription& wing,
+                                        double alpha_rad);
+
+/// One row of a left pylon: depth below the junction over the pylon height, and the side load
+/// per unit height c c_y / c_ref = 2 F_η' / (rho V^2 c_ref) with F_η' the η force per unit height
+/// (positive to the right, +η, i.e. inboard for the left pylon).
+struct PylonLoadPoint {
+  int pylon = 0;               ///< index into the pylon list
+  double depth_over_height = 0.0;
+  double cc_y_over_cref = 0.0;
+};
+std::vector<PylonLoadPoint> CalcPylonSideLoad(const WingPylonSolution& solution, const geometry::WingDescription& wing,
+                                              double alpha_rad);
+
+}  // namespace storesep::flow

@@ -1,0 +1,43 @@
+#pragma once
+// Incompressible aircraft frame I (frames.md; m): the spanwise source strips that carry wing and
+// pylon thickness (report 4.2.3, eq 15-26), both panels and both pylons, per unit free-stream speed.
+//
+// Thread safety: plain data built by a pure function; share it read-only.
+
+#include <vector>
+
+#include "engine/flow/prandtl_glauert.hpp"
+#include "engine/flow/source_strip.hpp"
+#include "engine/geometry/aircraft_description.hpp"
+#include "engine/geometry/body_profile.hpp"
+
+namespace storesep::flow {
+
+struct ThicknessStripOptions {
+  /// Chordwise strips per lattice column (wing) or row (pylon); their edges are cosine-spaced,
+  /// x/c = (1 - cos(pi j / n)) / 2, to follow the steep envelope near the leading edge.
+  int chordwise_strips = 10;
+};
+
+/// Strips with strengths sigma per unit free-stream speed (dimensionless; SourceStrip's m/s with V = 1).
+struct ThicknessStrips {
+  std::vector<SourceStrip> wing;   ///< left panel then its image, in the chord plane of each column
+  std::vector<SourceStrip> pylon;  ///< wing pylons and their images; fuselage pylons once (on eta = 0)
+};
+
+/// Lays the strips of report 4.2.3 on the wing's lattice columns (column edges as in
+/// LayOutWingColumnEdges, so the spanwise stations are the lattice's) and on each pylon's lattice
+/// rows, as exact planar trapezoids in the element planes, stretched to frame I (report eq 1).
+/// Strength of a strip between chord fractions f_a < f_b: sigma / V = 2 theta' (SourceStrengthFromThicknessSlope),
+/// with theta' = beta theta the half-thickness slope in I (chords stretch by 1/beta, thickness
+/// does not) and theta the strip mean of ThicknessDistribution::ThicknessSlopeAt / 2, i.e.
+/// (t/c(f_b) - t/c(f_a)) / (2 (f_b - f_a)): exact for the envelope's integral, so the strip keeps
+/// the section's volume budget even at the NACA leading edge where the slope is unbounded.
+/// wing may be null (no wing: no wing strips, and wing-mounted pylons are skipped); fuselage gives
+/// the radius under fuselage-mounted pylons (null: such pylons are skipped).
+ThicknessStrips LayOutThicknessStrips(const geometry::WingDescription* wing,
+                                      const std::vector<geometry::PylonDescription>& pylons,
+                                      const geometry::BodyProfile* fuselage, const MachStretch& stretch,
+                                      const ThicknessStripOptions& options = {});
+
+}  // namespace storesep::flow

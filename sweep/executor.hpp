@@ -1,0 +1,62 @@
+#pragma once
+// Runs a plan: groups of runs sharing an AirframeFlow, each flow built exactly once and released
+// when its group is done, runs spread over a TBB task pool with one run function (and workspace)
+// per worker thread, outcomes pushed through a bounded queue to a single writer thread that feeds
+// a RunSink. A run that fails is recorded with its status and message; nothing stops the study.
+//
+// Thread safety: ExecuteRuns is not reentrant for one sink; the run functions it creates are each
+// used by one thread at a time; the sink is called from the writer thread only.
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "engine/config/configuration.hpp"
+#include "engine/flow/airframe_flow.hpp"
+#include "engine/trajectory/trajectory_result.hpp"
+#include "sweep/flow_builder.hpp"
+#include "sweep/planner.hpp"
+#include "sweep/progress_meter.hpp"
+#include "sweep/run_outcome.hpp"
+
+namespace storesep::sweep {
+
+/// One trajectory. Throwing std::invalid_argument records the run as invalid_input, any other
+/// exception as internal_error (with its what()).
+using RunFunction = std::function<trajectory::TrajectoryResult(const config::Configuration&, const flow::AirframeFlow&)>;
+
+/// Called once on each worker thread that runs trajectories, to make that thread's RunFunction;
+/// the function it returns owns the thread's workspace (tbb::enumerable_thread_specific).
+using RunFunctionFactory = std::function<RunFunction()>;
+
+/// Receives outcomes on the writer thread, in completion order.
+class RunSink {
+ public:
+  virtual ~RunSink() = default;
+  virtual void Accept(const RunOutcome& outcome) = 0;
+  /// Called when the queue runs dry and at the end (`final`).
+  virtual void Flush(bool final) { (void)final; }
+};
+
+struct ExecutorOptions {
+  int threads = 0;                  ///< 0: all cores (tbb::global_control otherwise)
+  std::size_t queue_capacity = 0;   ///< 0: 8 per thread
+  /// Stop after starting this many runs (the rest stay undone), to test interruption and resume.
+  std::optional<std::size_t> max_runs;
+  ProgressMeter* progress = nullptr;
+};
+
+struct ExecutionSummary {
+  std::size_t recorded = 0;     ///< outcomes handed to the sink
+  std::size_t failed = 0;       ///< of those, IsFailure(status)
+  std::size_t flows_built = 0;  ///< successful or not
+};
+
+/// Runs every run of `plan` with `done[run_id] == false` (invalid runs are recorded without
+/// running). `done` may be empty (nothing done). Rethrows on the caller's thread an exception of
+/// the sink, after the pool has drained.
+ExecutionSummary ExecuteRuns(const StudyPlan& plan, const std::vector<bool>& done, const RunFunctionFactory& make_run,
+                             const FlowBuilder& build_flow, RunSink& sink, const ExecutorOptions& options);
+
+}  // namespace storesep::sweep

@@ -1,0 +1,70 @@
+#include "sweep/hdf5_handles.hpp"
+
+#include <stdexcept>
+
+namespace storesep::sweep::h5 {
+
+Handle::Handle(hid_t id, Closer closer, const std::string& what) : id_(id), closer_(closer) {
+  if (id < 0) throw std::runtime_error("HDF5: cannot " + what);
+}
+
+Handle& Handle::operator=(Handle&& other) noexcept {
+  if (this != &other) {
+    Reset();
+    id_ = other.id_;
+    closer_ = other.closer_;
+    other.id_ = -1;
+  }
+  return *this;
+}
+
+void Handle::Reset() {
+  if (id_ >= 0 && closer_) closer_(id_);
+  id_ = -1;
+}
+
+void Check(herr_t status, const std::string& what) {
+  if (status < 0) throw std::runtime_error("HDF5: cannot " + what);
+}
+
+Handle StringType() {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "copy the string type");
+  Check(H5Tset_size(type, H5T_VARIABLE), "make a variable-length string type");
+  Check(H5Tset_cset(type, H5T_CSET_UTF8), "set UTF-8");
+  return type;
+}
+
+void WriteAttribute(hid_t object, const std::string& name, const std::string& value) {
+  Handle type = StringType();
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose, "create a scalar space");
+  Handle attribute(H5Acreate2(object, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                   "create attribute " + name);
+  const char* text = value.c_str();
+  Check(H5Awrite(attribute, type, &text), "write attribute " + name);
+}
+
+void WriteAttribute(hid_t object, const std::string& name, double value) {
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose, "create a scalar space");
+  Handle attribute(H5Acreate2(object, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                   "create attribute " + name);
+  Check(H5Awrite(attribute, H5T_NATIVE_DOUBLE, &value), "write attribute " + name);
+}
+
+void WriteAttribute(hid_t object, const std::string& name, std::int64_t value) {
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose, "create a scalar space");
+  Handle attribute(H5Acreate2(object, name.c_str(), H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                   "create attribute " + name);
+  Check(H5Awrite(attribute, H5T_NATIVE_INT64, &value), "write attribute " + name);
+}
+
+std::string ReadStringAttribute(hid_t object, const std::string& name) {
+  Handle attribute(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose, "open attribute " + name);
+  Handle type = StringType();
+  char* text = nullptr;
+  Check(H5Aread(attribute, type, &text), "read attribute " + name);
+  std::string value = text ? text : "";
+  H5free_memory(text);
+  return value;
+}
+
+}  // namespace storesep::sweep::h5

@@ -1,0 +1,141 @@
+#include "sweep/planner.hpp"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include <tbb/parallel_for.h>
+
+#include "engine/common/units.hpp"
+#include "engine/config/config_reader.hpp"
+#include "sweep/designs.hpp"
+#include "sweep/hashing.hpp"
+#include "sweep/monte_carlo.hpp"
+#include "sweep/parameters.hpp"
+
+namespace storesep::sweep {
+namespace {
+
+using nlohmann::json;
+
+std::string RunLabel(std::uint64_t run_id) { return "run " + std::to_string(run_id); }
+
+}  // namespace
+
+std::uint64_t CacheKeyOf(const json& document, const config::Configuration& configuration) {
+  json airframe = document;
+  for (const char* key : {"name", "description", "flight", "release", "trajectory"}) airframe.erase(key);
+  if (airframe.contains("store_types") && airframe["store_types"].is_object()) {
+    for (auto& [name, type] : airframe["store_types"].items()) {
+      if (type.is_object()) type = json{{"shape", type.value("shape", "")}};
+    }
+  }
+  std::uint64_t key = HashString(airframe.dump());
+  key = HashDouble(configuration.flight.mach, key);
+  key = HashDouble(configuration.flight.alpha_rad, key);
+  return HashString(configuration.release ? configuration.release->store : std::string(), key);
+}
+
+json RunDocument(const StudyPlan& plan, const PlannedRun& run) {
+  json document = plan.spec.base_document;
+  if (plan.spec.outputs.output_interval_s) {
+    document["trajectory"]["output_interval_s"] = *plan.spec.outputs.output_interval_s;
+  }
+  // The released store decides which store type the store shortcuts address, so it goes first.
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i = 0; i < plan.parameters.size(); ++i) {
+      const bool store_choice = plan.parameters[i].target.shortcut == "released_store";
+      if (store_choice == (pass == 0)) ApplyParameter(document, plan.parameters[i].target, run.inputs[i]);
+    }
+  }
+  return document;
+}
+
+MaterializedRun MaterializeRun(const StudyPlan& plan, const PlannedRun& run) {
+  MaterializedRun out;
+  try {
+    out.document = RunDocument(plan, run);
+  } catch (const std::exception& error) {
+    out.error = RunLabel(run.run_id) + ": " + error.what();
+    return out;
+  }
+  config::Diagnostics diagnostics;
+  config::Configuration configuration = config::ParseConfiguration(out.document, diagnostics);
+  if (!diagnostics.Empty()) {
+    const auto lines = diagnostics.Format(RunLabel(run.run_id));
+    for (std::size_t i = 0; i < lines.size(); ++i) out.error += (i ? "\n" : "") + lines[i];
+    return out;
+  }
+  out.configuration = std::move(configuration);
+  return out;
+}
+
+StudyPlan PlanStudy(const StudySpec& spec) {
+  StudyPlan plan;
+  plan.spec = spec;
+  plan.unit_system = spec.base_document.value("units", "SI") == "US" ? "US" : "SI";
+  for (const auto& axis : spec.sweep.axes) {
+    plan.parameters.push_back({axis.target, false, IsStringShortcut(axis.target.shortcut),
+                               ParameterUnit(axis.target, plan.unit_system)});
+  }
+  for (const auto& d : spec.monte_carlo.dispersions) {
+    plan.parameters.push_back({d.target, true, !d.dispersion.IsNumeric(), ParameterUnit(d.target, plan.unit_system)});
+  }
+  plan.spec_hash = HashString(spec.base_document.dump(), HashString(spec.document.dump()));
+
+  const auto points = ExpandDesign(spec.sweep);
+  const auto samples = static_cast<std::uint64_t>(spec.monte_carlo.samples);
+  plan.runs.resize(points.size() * samples);
+  std::vector<double> end_times(plan.runs.size(), 0.0);
+  std::vector<double> intervals(plan.runs.size(), 0.0);
+  tbb::parallel_for(std::size_t{0}, plan.runs.size(), [&](std::size_t i) {
+    PlannedRun& run = plan.runs[i];
+    run.run_id = i;
+    run.sweep_point = i / samples;
+    run.sample = i % samples;
+    run.inputs = points[run.sweep_point];
+    for (auto& value : DrawDispersions(spec.monte_carlo, run.run_id)) run.inputs.push_back(std::move(value));
+    const MaterializedRun materialized = MaterializeRun(plan, run);
+    if (!materialized.configuration) {
+      run.error = materialized.error;
+      return;
+    }
+    run.valid = true;
+    run.cache_key = CacheKeyOf(materialized.document, *materialized.configuration);
+    end_times[i] = materialized.configuration->trajectory.end_time_s;
+    intervals[i] = materialized.configuration->trajectory.output_interval_s;
+  });
+
+  std::map<std::uint64_t, std::size_t> flow_of_key;
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+    PlannedRun& run = plan.runs[i];
+    if (!run.valid) {
+      ++plan.invalid_runs;
+      continue;
+    }
+    if (plan.output_interval_s == 0.0) plan.output_interval_s = intervals[i];
+    // A pointer axis may vary the interval; the common grid takes the finest.
+    plan.output_interval_s = std::min(plan.output_interval_s, intervals[i]);
+    const auto [it, inserted] = flow_of_key.emplace(run.cache_key, plan.flows.size());
+    if (inserted) {
+      const MaterializedRun materialized = MaterializeRun(plan, run);
+      FlowGroup group;
+      group.cache_key = run.cache_key;
+      group.mach = materialized.configuration->flight.mach;
+      group.alpha_deg = units::RadiansToDegrees(materialized.configuration->flight.alpha_rad);
+      group.released_store = materialized.configuration->release ? materialized.configuration->release->store : "";
+      group.config_json = materialized.document.dump();
+      plan.flows.push_back(std::move(group));
+    }
+    run.flow_index = static_cast<std::int64_t>(it->second);
+    plan.flows[it->second].runs.push_back(run.run_id);
+  }
+  double end_time = 0.0;
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) end_time = std::max(end_time, end_times[i]);
+  if (plan.output_interval_s > 0.0) {
+    plan.time_count = static_cast<std::size_t>(std::floor(end_time / plan.output_interval_s + 1e-9)) + 1;
+  }
+  return plan;
+}
+
+}  // namespace storesep::sweep

@@ -1,0 +1,82 @@
+#pragma once
+// The planner expands a study spec into a numbered run table without running anything: realized
+// inputs, seed, cache key (which AirframeFlow the run needs) and whether its configuration is
+// valid. Run ids are sweep-point major: run = point * samples + sample.
+//
+// Thread safety: a StudyPlan is immutable after PlanStudy; MaterializeRun may be called
+// concurrently.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/config/configuration.hpp"
+#include "sweep/study_spec.hpp"
+
+namespace storesep::sweep {
+
+/// A column of realized inputs: a sweep axis or a Monte Carlo dispersion.
+struct PlanParameter {
+  ParameterTarget target;
+  bool from_monte_carlo = false;
+  bool is_string = false;  ///< released_store values
+  std::string unit;        ///< in the base configuration's unit system
+};
+
+struct PlannedRun {
+  std::uint64_t run_id = 0;
+  std::uint64_t sweep_point = 0;
+  std::uint64_t sample = 0;
+  std::vector<nlohmann::json> inputs;  ///< one per StudyPlan::parameters
+  bool valid = false;
+  std::string error;           ///< why the run's configuration is invalid (status invalid_input)
+  std::uint64_t cache_key = 0;
+  std::int64_t flow_index = -1;  ///< into StudyPlan::flows; -1 when invalid
+};
+
+/// The runs sharing one AirframeFlow.
+struct FlowGroup {
+  std::uint64_t cache_key = 0;
+  double mach = 0.0;
+  double alpha_deg = 0.0;
+  std::string released_store;
+  std::vector<std::uint64_t> runs;  ///< ascending
+  std::string config_json;          ///< the first run's configuration document
+};
+
+struct StudyPlan {
+  StudySpec spec;
+  std::string unit_system;  ///< of the base configuration, "SI" or "US"
+  std::vector<PlanParameter> parameters;
+  std::vector<PlannedRun> runs;
+  std::vector<FlowGroup> flows;
+  std::uint64_t spec_hash = 0;  ///< of the spec and the base configuration with its overrides
+  double output_interval_s = 0.0;
+  std::size_t time_count = 0;  ///< samples of the common output grid t_k = k output_interval_s
+  std::size_t invalid_runs = 0;
+};
+
+/// Expands and checks every run (in parallel on the current TBB arena).
+StudyPlan PlanStudy(const StudySpec& spec);
+
+/// A run's configuration document (base + overrides + output interval + realized inputs).
+/// Throws std::invalid_argument when an input cannot be placed in the document.
+nlohmann::json RunDocument(const StudyPlan& plan, const PlannedRun& run);
+
+struct MaterializedRun {
+  nlohmann::json document;
+  std::optional<config::Configuration> configuration;  ///< set when valid
+  std::string error;                                   ///< formatted diagnostics otherwise
+};
+MaterializedRun MaterializeRun(const StudyPlan& plan, const PlannedRun& run);
+
+/// The AirframeFlow cache key of a valid run: FNV-1a of the configuration document's airframe
+/// part (everything but name, description, flight, release, trajectory, and the mass, aerodynamic
+/// and empennage data of store types, none of which the AirframeFlow sees), then Mach, alpha and
+/// the released store.
+std::uint64_t CacheKeyOf(const nlohmann::json& document, const config::Configuration& configuration);
+
+}  // namespace storesep::sweep

@@ -1,0 +1,29 @@
+#pragma once
+// What the executor records for one run: its id and the trajectory's result (status, message,
+// metrics, time history).
+
+#include <cstdint>
+
+#include "engine/trajectory/trajectory_result.hpp"
+
+namespace storesep::sweep {
+
+struct RunOutcome {
+  std::uint64_t run_id = 0;
+  trajectory::TrajectoryResult result;
+};
+
+/// The results-file name of a status ("reached_end_time", ..., "internal_error"); the same
+/// strings as trajectory::TrajectoryStatusName, kept here so sweep/ does not need that
+/// definition before the trajectory library exists.
+const char* StatusName(trajectory::TrajectoryStatus status);
+
+/// Whether the status counts as an errored run for the exit code: the run could not be set up or
+/// did not finish (invalid_input, internal_error, nonfinite_state, step_too_small). Collisions and
+/// clearances are answers, not errors.
+bool IsFailure(trajectory::TrajectoryStatus status);
+
+/// A result carrying only a status and a message (a run that never reached the trajectory).
+trajectory::TrajectoryResult FailedResult(trajectory::TrajectoryStatus status, std::string message);
+
+}  // namespace storesep::sweep

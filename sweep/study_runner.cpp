@@ -1,0 +1,91 @@
+#include "sweep/study_runner.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <stdexcept>
+
+#include "sweep/completion_log.hpp"
+
+namespace storesep::sweep {
+namespace {
+
+// Feeds the completion log; flushing when the queue runs dry keeps kill -9 losses to the
+// outcomes still in the queue.
+class LogSink : public RunSink {
+ public:
+  explicit LogSink(CompletionLog& log) : log_(log) {}
+  void Accept(const RunOutcome& outcome) override {
+    log_.Append(outcome);
+    if (++since_flush_ >= 64) Flush(false);
+  }
+  void Flush(bool final) override {
+    log_.Flush(final);
+    since_flush_ = 0;
+  }
+
+ private:
+  CompletionLog& log_;
+  std::size_t since_flush_ = 0;
+};
+
+void SyncFile(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error(path.string() + ": cannot open to sync");
+  ::fsync(fd);
+  ::close(fd);
+}
+
+std::size_t CountFailures(const std::filesystem::path& log_path, const LogIndex& index) {
+  std::ifstream in(log_path, std::ios::binary);
+  std::size_t failed = 0;
+  for (const std::int64_t offset : index.offset_of_run) {
+    if (offset >= 0 && IsFailure(ReadLoggedOutcome(in, offset, log_path.string()).result.status)) ++failed;
+  }
+  return failed;
+}
+
+}  // namespace
+
+std::filesystem::path LogPathOf(const std::filesystem::path& output) { return output.string() + ".log"; }
+std::filesystem::path TemporaryPathOf(const std::filesystem::path& output) { return output.string() + ".tmp"; }
+
+StudyOutcome RunStudy(const StudyPlan& plan, const std::filesystem::path& output, const StudyOptions& options) {
+  const auto log_path = LogPathOf(output);
+  if (std::filesystem::exists(output) && !std::filesystem::exists(log_path)) {
+    throw std::runtime_error(output.string() + " exists (a finished study); remove it to run again");
+  }
+  StudyOutcome outcome;
+  outcome.runs = plan.runs.size();
+  {
+    CompletionLog log(log_path, plan.spec_hash, plan.runs.size());
+    std::vector<bool> done(plan.runs.size(), false);
+    for (std::size_t i = 0; i < done.size(); ++i) done[i] = log.Existing().offset_of_run[i] >= 0;
+    outcome.resumed = log.Existing().logged;
+    std::optional<ProgressMeter> meter;
+    if (options.progress) meter.emplace(*options.progress, options.progress_terminal, plan.runs.size(), outcome.resumed);
+    LogSink sink(log);
+    ExecutorOptions executor;
+    executor.threads = options.threads;
+    executor.max_runs = options.max_runs;
+    executor.progress = meter ? &*meter : nullptr;
+    const ExecutionSummary summary = ExecuteRuns(plan, done, options.make_run, options.build_flow, sink, executor);
+    if (meter) meter->Finish();
+    outcome.executed = summary.recorded;
+    outcome.flows_built = summary.flows_built;
+  }
+  const auto index = IndexCompletionLog(log_path);
+  outcome.failed = CountFailures(log_path, *index);
+  if (index->logged < plan.runs.size()) return outcome;
+  const auto temporary = TemporaryPathOf(output);
+  WriteResultsFile(temporary, plan, log_path, *index, options.info);
+  SyncFile(temporary);
+  std::filesystem::rename(temporary, output);
+  SyncFile(output.has_parent_path() ? output.parent_path() : std::filesystem::path("."));
+  std::filesystem::remove(log_path);
+  outcome.complete = true;
+  return outcome;
+}
+
+}  // namespace storesep::sweep

@@ -1,0 +1,50 @@
+#pragma once
+// A whole study from plan to results file, with crash safety and resume: outcomes go to the
+// completion log OUT.log (OUT = the output path, e.g. out.h5.log); when every run is logged the
+// HDF5 file is written as OUT.tmp, fsynced and renamed to OUT, and the log removed. Running the
+// same spec again on an OUT whose log exists resumes: logged runs are skipped, the others run.
+// The scheme: results_schema/hdf5_layout.md, "Crash safety and resume".
+//
+// Thread safety: one RunStudy per output path at a time (the log is not locked).
+
+#include <cstddef>
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "sweep/executor.hpp"
+#include "sweep/planner.hpp"
+#include "sweep/results_file.hpp"
+
+namespace storesep::sweep {
+
+struct StudyOptions {
+  int threads = 0;
+  RunFunctionFactory make_run;
+  FlowBuilder build_flow = BuildAirframeFlow;
+  ResultsFileInfo info;
+  std::ostream* progress = nullptr;  ///< null: no progress lines
+  bool progress_terminal = false;
+  /// Stop after this many runs without writing the results file (tests of interruption).
+  std::optional<std::size_t> max_runs;
+};
+
+struct StudyOutcome {
+  std::size_t runs = 0;
+  std::size_t resumed = 0;       ///< runs found in the log at start
+  std::size_t executed = 0;      ///< outcomes recorded by this call
+  std::size_t failed = 0;        ///< failed runs of the whole study (logged ones included)
+  std::size_t flows_built = 0;   ///< by this call
+  bool complete = false;         ///< the results file was written
+};
+
+/// The completion log and temporary file names of an output path.
+std::filesystem::path LogPathOf(const std::filesystem::path& output);
+std::filesystem::path TemporaryPathOf(const std::filesystem::path& output);
+
+/// Throws std::runtime_error when OUT exists already (a finished study: remove it to run again)
+/// or its log belongs to another spec.
+StudyOutcome RunStudy(const StudyPlan& plan, const std::filesystem::path& output, const StudyOptions& options);
+
+}  // namespace storesep::sweep

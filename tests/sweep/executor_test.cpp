@@ -1,0 +1,191 @@
+// The executor and the study runner with the closed-form free-fall stand-in trajectory: one
+// AirframeFlow build per cache key, identical files on 1 and 2 threads, failures recorded without
+// stopping, and a resumed study equal to an uninterrupted one.
+
+#include <atomic>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "engine/common/units.hpp"
+#include "sweep/free_fall_run.hpp"
+#include "sweep/study_runner.hpp"
+#include "tests/sweep/sweep_test_support.hpp"
+
+namespace storesep::sweep {
+namespace {
+
+using nlohmann::json;
+using testing::ReadAllDatasets;
+using testing::ReadDoubles;
+using testing::ReadStrings;
+using testing::ScratchFolder;
+using testing::SpecOrDie;
+
+// 2 Mach x 2 alpha x 50 Monte Carlo samples = 200 runs.
+json StudyDocument() {
+  return {{"name", "executor test"},
+          {"base", {{"overrides", {{"/trajectory/end_time_s", 0.2}}}}},
+          {"sweep", {{"design", "grid"},
+                     {"axes", {{{"parameter", "mach"}, {"values", {0.4, 0.6}}},
+                               {{"parameter", "alpha_deg"}, {"values", {0.0, 4.0}}}}}}},
+          {"monte_carlo", {{"samples", 50}, {"seed", 42},
+                           {"dispersions", {{{"parameter", "ejection_velocity"}, {"normal", {{"mean", 10.0}, {"stddev", 1.0}}}},
+                                            {{"parameter", "cg_x"}, {"uniform", {{"min", -0.1}, {"max", 0.1}}}}}}}},
+          {"outputs", {{"output_interval_s", 0.01}, {"channels", {"dzeta_m", "dtheta_deg", "w_mps"}}}}};
+}
+
+struct CountingBuilder {
+  std::shared_ptr<std::atomic<int>> builds = std::make_shared<std::atomic<int>>(0);
+  FlowBuilder Builder() const {
+    return [counter = builds](const config::Configuration& c) {
+      ++*counter;
+      return BuildAirframeFlow(c);
+    };
+  }
+};
+
+StudyOptions Options(int threads, const FlowBuilder& builder) {
+  StudyOptions options;
+  options.threads = threads;
+  options.make_run = [] { return RunFunction(FreeFallTrajectory); };
+  options.build_flow = builder;
+  options.info = {"test", "test", kFreeFallRunName};
+  return options;
+}
+
+TEST(Executor, BuildsEachAirframeFlowOnceAndGivesTheSameFileOnOneAndTwoThreads) {
+  const auto folder = ScratchFolder("executor_cache");
+  const StudyPlan plan = PlanStudy(SpecOrDie(folder, StudyDocument()));
+  ASSERT_EQ(plan.runs.size(), 200u);
+  ASSERT_EQ(plan.flows.size(), 4u);
+
+  CountingBuilder two_threads;
+  const StudyOutcome outcome = RunStudy(plan, folder / "two.h5", Options(2, two_threads.Builder()));
+  EXPECT_TRUE(outcome.complete);
+  EXPECT_EQ(outcome.executed, 200u);
+  EXPECT_EQ(outcome.failed, 0u);
+  EXPECT_EQ(*two_threads.builds, 4);
+  EXPECT_EQ(outcome.flows_built, 4u);
+  EXPECT_FALSE(std::filesystem::exists(LogPathOf(folder / "two.h5")));
+
+  CountingBuilder one_thread;
+  RunStudy(plan, folder / "one.h5", Options(1, one_thread.Builder()));
+  EXPECT_EQ(*one_thread.builds, 4);
+  const auto a = ReadAllDatasets(folder / "one.h5");
+  const auto b = ReadAllDatasets(folder / "two.h5");
+  ASSERT_GT(a.size(), 30u);
+  EXPECT_EQ(a, b);
+
+  // The realized inputs reached the runs: the end-of-history drop is the free-fall formula of
+  // each run's own ejection velocity (ft/s in this US configuration).
+  const auto velocity_ftps = ReadDoubles(folder / "one.h5", "inputs/ejection_velocity");
+  const auto dzeta = ReadDoubles(folder / "one.h5", "history/dzeta_m");
+  ASSERT_EQ(plan.time_count, 21u);
+  for (std::size_t run = 0; run < 200; run += 37) {
+    const double t = 0.2, w0 = velocity_ftps[run] * units::kMetresPerFoot;
+    const double expected = 0.625 * units::kMetresPerFoot + w0 * t + 0.5 * units::kStandardGravity_mps2 * t * t;
+    EXPECT_NEAR(dzeta[run * 21 + 20], expected, 1e-12) << run;
+  }
+  const auto status = ReadStrings(folder / "one.h5", "runs/status");
+  EXPECT_EQ(std::count(status.begin(), status.end(), "reached_end_time"), 200);
+}
+
+TEST(Executor, RecordsFailuresAndGoesOn) {
+  const auto folder = ScratchFolder("executor_failures");
+  json document = StudyDocument();
+  // Mach 1.2 is outside the configuration's rules: those runs are invalid_input, never run.
+  document["sweep"]["axes"][0]["values"] = {0.4, 1.2};
+  document["monte_carlo"]["samples"] = 10;
+  const StudyPlan plan = PlanStudy(SpecOrDie(folder, document));
+  EXPECT_EQ(plan.invalid_runs, 20u);
+  StudyOptions options = Options(2, BuildAirframeFlow);
+  options.make_run = [] {
+    return RunFunction([](const config::Configuration& c, const flow::AirframeFlow& f) {
+      const double w = c.release->ejection_velocity_mps / units::kMetresPerFoot;
+      if (w > 10.8) throw std::runtime_error("fake solver blew up");
+      if (w < 9.2) throw std::invalid_argument("fake: ejection too slow");
+      return FreeFallTrajectory(c, f);
+    });
+  };
+  const StudyOutcome outcome = RunStudy(plan, folder / "out.h5", options);
+  ASSERT_TRUE(outcome.complete);
+  const auto status = ReadStrings(folder / "out.h5", "runs/status");
+  const auto message = ReadStrings(folder / "out.h5", "runs/message");
+  const auto velocity = ReadDoubles(folder / "out.h5", "inputs/ejection_velocity");
+  const auto mach = ReadDoubles(folder / "out.h5", "inputs/mach");
+  std::size_t failed = 0;
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+    if (mach[i] > 1.0) {
+      EXPECT_EQ(status[i], "invalid_input");
+      EXPECT_EQ(message[i], "run " + std::to_string(i) + ": /flight/mach = 1.2: must be < 1");
+    } else if (velocity[i] > 10.8) {
+      EXPECT_EQ(status[i], "internal_error");
+      EXPECT_EQ(message[i], "exception: fake solver blew up");
+    } else if (velocity[i] < 9.2) {
+      EXPECT_EQ(status[i], "invalid_input");
+      EXPECT_EQ(message[i], "fake: ejection too slow");
+    } else {
+      EXPECT_EQ(status[i], "reached_end_time");
+      continue;
+    }
+    ++failed;
+  }
+  EXPECT_GT(failed, 20u);  // some runs of each kind fail
+  EXPECT_LT(failed, plan.runs.size());
+  EXPECT_EQ(outcome.failed, failed);
+  // Runs that never produced a history have NaN rows and zero valid length.
+  const auto valid = ReadAllDatasets(folder / "out.h5").at("runs/time_valid_length");
+  std::vector<std::int64_t> length(plan.runs.size());
+  std::memcpy(length.data(), valid.data(), valid.size());
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) EXPECT_EQ(length[i] == 0, status[i] != "reached_end_time") << i;
+}
+
+TEST(Executor, ResumedStudyEqualsAnUninterruptedOne) {
+  const auto folder = ScratchFolder("executor_resume");
+  const StudyPlan plan = PlanStudy(SpecOrDie(folder, StudyDocument()));
+  RunStudy(plan, folder / "whole.h5", Options(2, BuildAirframeFlow));
+
+  const auto output = folder / "resumed.h5";
+  StudyOptions first = Options(2, BuildAirframeFlow);
+  first.max_runs = 73;
+  const StudyOutcome interrupted = RunStudy(plan, output, first);
+  EXPECT_FALSE(interrupted.complete);
+  EXPECT_FALSE(std::filesystem::exists(output));
+  EXPECT_EQ(interrupted.executed, 73u);
+  // A torn record, as a kill during a write leaves it, is cut off on resume.
+  {
+    std::ofstream log(LogPathOf(output), std::ios::binary | std::ios::app);
+    log << "RUNRECOR\x05\0\0\0\0\0\0\0garbage";
+  }
+  CountingBuilder builder;
+  const StudyOutcome resumed = RunStudy(plan, output, Options(1, builder.Builder()));
+  EXPECT_TRUE(resumed.complete);
+  EXPECT_EQ(resumed.resumed, 73u);
+  EXPECT_EQ(resumed.executed, 127u);
+  EXPECT_EQ(ReadAllDatasets(output), ReadAllDatasets(folder / "whole.h5"));
+
+  // A finished output is never overwritten, and a log of another spec is never resumed.
+  EXPECT_THROW(RunStudy(plan, output, Options(1, BuildAirframeFlow)), std::runtime_error);
+  json other = StudyDocument();
+  other["monte_carlo"]["seed"] = 43;
+  const StudyPlan other_plan = PlanStudy(SpecOrDie(folder, other));
+  StudyOptions partial = Options(1, BuildAirframeFlow);
+  partial.max_runs = 1;
+  RunStudy(plan, folder / "mixed.h5", partial);
+  EXPECT_THROW(RunStudy(other_plan, folder / "mixed.h5", Options(1, BuildAirframeFlow)), std::runtime_error);
+}
+
+TEST(Planner, CacheKeyIgnoresMassPropertiesButNotTheFlightCondition) {
+  const auto folder = ScratchFolder("planner_keys");
+  json document = StudyDocument();
+  document["monte_carlo"]["dispersions"].push_back({{"parameter", "mass"}, {"normal", {{"mean", 15.5}, {"stddev", 0.5}}}});
+  const StudyPlan plan = PlanStudy(SpecOrDie(folder, document));
+  EXPECT_EQ(plan.flows.size(), 4u);
+  for (const auto& group : plan.flows) EXPECT_EQ(group.runs.size(), 50u);
+  EXPECT_NE(plan.runs[0].cache_key, plan.runs[50].cache_key);
+  EXPECT_EQ(plan.runs[0].cache_key, plan.runs[49].cache_key);
+}
+
+}  // namespace
+}  // namespace storesep::sweep

@@ -1,0 +1,126 @@
+// The study spec reader: exact error messages (file, JSON pointer, rule) and range expansion.
+
+#include <gtest/gtest.h>
+
+#include "sweep/parameters.hpp"
+#include "sweep/study_spec.hpp"
+#include "tests/sweep/sweep_test_support.hpp"
+
+namespace storesep::sweep {
+namespace {
+
+using nlohmann::json;
+using testing::ScratchFolder;
+using testing::WriteSpec;
+
+std::vector<std::string> ErrorsOf(const json& spec) {
+  const auto folder = ScratchFolder("spec_errors");
+  return LoadStudySpec(WriteSpec(folder, spec), "studies/x.json").errors;
+}
+
+TEST(StudySpec, ReportsEachStructuralErrorWithPointerAndRule) {
+  const json spec = {
+      {"sweep", {{"design", "grid"}, {"axes", {{{"parameter", "mahc"}, {"values", {0.4}}},
+                                               {{"parameter", "alpha_deg"}, {"from", 0}, {"to", 4}},
+                                               {{"pointer", "flight/mach"}, {"values", {1, "a"}}}}}}},
+      {"monte_carlo", {{"samples", 0}, {"seed", -1},
+                       {"dispersions", {{{"parameter", "mass"}, {"normal", {{"mean", 15}, {"stddev", -1}}}},
+                                        {{"parameter", "cg_x"}, {"uniform", {{"min", 1}, {"max", 1}}}}}}}},
+      {"outputs", {{"chanels", {"dzeta_m"}}}},
+  };
+  const std::vector<std::string> expected = {
+      "studies/x.json: /sweep/axes/0/parameter = \"mahc\": unknown parameter (known: mach, alpha_deg, altitude, "
+      "flight_path_deg, ejection_velocity, ejection_pitch_rate_deg_s, ejector_force_scale, released_store, cg_x, cg_y, "
+      "cg_z, mass, ixx, iyy, izz, fin_roll_deg)",
+      "studies/x.json: /sweep/axes/1: a range must give exactly one of \"step\" or \"count\"",
+      "studies/x.json: /sweep/axes/2/pointer = \"flight/mach\": must be a JSON pointer starting with \"/\"",
+      "studies/x.json: /sweep/axes/2/values/1 = \"a\": must be a finite number",
+      "studies/x.json: /monte_carlo/samples = 0: must be >= 1",
+      "studies/x.json: /monte_carlo/seed = -1: must be an integer >= 0",
+      "studies/x.json: /monte_carlo/dispersions/0/normal/stddev = -1: must be > 0",
+      "studies/x.json: /monte_carlo/dispersions/1/uniform/max = 1: must be > \"min\"",
+      "studies/x.json: /outputs/chanels: unknown key (did you mean \"channels\"?)",
+  };
+  EXPECT_EQ(ErrorsOf(spec), expected);
+}
+
+TEST(StudySpec, RejectsUnknownKeysAndDesignMismatches) {
+  const json spec = {{"sweeep", json::object()},
+                     {"sweep", {{"design", "latin_hypercube"}, {"points", 8},
+                                {"axes", {{{"parameter", "mach"}, {"values", {0.4, 0.5}}},
+                                          {{"parameter", "released_store"}, {"from", 0}, {"to", 1}}}}}}};
+  const std::vector<std::string> expected = {
+      "studies/x.json: /sweep/axes/0/values = [0.4,0.5]: applies only to the grid and zip designs (this design takes "
+      "\"from\" and \"to\")",
+      "studies/x.json: /sweep/axes/0: missing required key \"from\"",
+      "studies/x.json: /sweep/axes/0: missing required key \"to\"",
+      "studies/x.json: /sweep/axes/1: released_store cannot be sampled by a latin_hypercube or sobol design",
+      // No suggestion: "sweep" is present, so "sweeep" is not its misspelling.
+      "studies/x.json: /sweeep: unknown key",
+  };
+  EXPECT_EQ(ErrorsOf(spec), expected);
+}
+
+TEST(StudySpec, ZipNeedsEqualLengthsAndCorrelationsNeedNormals) {
+  const json spec = {
+      {"sweep", {{"design", "zip"}, {"axes", {{{"parameter", "mach"}, {"values", {0.4, 0.5}}},
+                                              {{"parameter", "alpha_deg"}, {"values", {1, 2, 3}}}}}}},
+      {"monte_carlo", {{"samples", 2}, {"seed", 1},
+                       {"dispersions", {{{"parameter", "mass"}, {"normal", {{"mean", 15}, {"stddev", 1}}}},
+                                        {{"parameter", "cg_x"}, {"uniform", {{"min", -1}, {"max", 1}}}}}},
+                       {"correlations", {{{"between", {"mass", "cg_x"}}, {"coefficient", 0.5}},
+                                         {{"between", {"mass", "ixx"}}, {"coefficient", 1.5}}}}}}};
+  const std::vector<std::string> expected = {
+      "studies/x.json: /sweep/axes/1: a zip design needs as many values on every axis (3 here, 2 on the first)",
+      "studies/x.json: /monte_carlo/correlations/0/between/1 = \"cg_x\": correlations apply only to \"normal\" dispersions",
+      "studies/x.json: /monte_carlo/correlations/1/coefficient = 1.5: must be < 1",
+      "studies/x.json: /monte_carlo/correlations/1/between/1 = \"ixx\": is not a dispersion of this study",
+  };
+  EXPECT_EQ(ErrorsOf(spec), expected);
+}
+
+TEST(StudySpec, BaseConfigErrorsNameTheBaseFile) {
+  const auto folder = ScratchFolder("spec_base");
+  std::ofstream(folder / "spec.json") << R"({"base": {"config": "missing.json"}})";
+  const auto load = LoadStudySpec(folder / "spec.json", "studies/spec.json");
+  ASSERT_EQ(load.errors.size(), 1u);
+  EXPECT_EQ(load.errors[0], "studies/missing.json: cannot open file");
+
+  const json bad_override = {{"base", {{"overrides", {{"/flihgt/mach", 0.5}}}}}};
+  const auto errors = LoadStudySpec(WriteSpec(folder, bad_override), "studies/spec.json").errors;
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], "studies/spec.json: /base/overrides/~1flihgt~1mach: no such object in " +
+                           (std::filesystem::path("studies") / std::filesystem::relative(testing::kSource / "configs/single_sc_finned.json", folder))
+                               .lexically_normal()
+                               .string());
+}
+
+TEST(StudySpec, RangesExpandInclusivelyByStepAndByCount) {
+  const auto folder = ScratchFolder("spec_ranges");
+  const StudySpec spec = testing::SpecOrDie(
+      folder, {{"sweep", {{"axes", {{{"parameter", "mach"}, {"from", 0.4}, {"to", 0.8}, {"step", 0.1}},
+                                    {{"parameter", "alpha_deg"}, {"from", -2}, {"to", 4}, {"count", 4}}}}}}});
+  ASSERT_EQ(spec.sweep.axes.size(), 2u);
+  const auto& mach = spec.sweep.axes[0].values;
+  ASSERT_EQ(mach.size(), 5u);
+  EXPECT_DOUBLE_EQ(mach[4].get<double>(), 0.8);
+  const auto& alpha = spec.sweep.axes[1].values;
+  ASSERT_EQ(alpha.size(), 4u);
+  EXPECT_DOUBLE_EQ(alpha[1].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(alpha[3].get<double>(), 4.0);
+}
+
+TEST(Parameters, StoreShortcutsFollowTheReleasedStoreType) {
+  json document = {{"release", {{"store", "S2"}}},
+                   {"stores", {{{"name", "S1"}, {"type", "A"}}, {{"name", "S2"}, {"type", "B/x"}}}},
+                   {"store_types", {{"A", {{"mass", 1}}}, {"B/x", {{"mass", 2}}}}}};
+  ApplyParameter(document, {"cg_x", "cg_x", ""}, 0.25);
+  EXPECT_EQ(document["store_types"]["B/x"]["cg_offset"]["x"], 0.25);
+  EXPECT_FALSE(document["store_types"]["A"].contains("cg_offset"));
+  EXPECT_THROW(ApplyParameter(document, {"x", "", "/flihgt/mach"}, 0.5), std::invalid_argument);
+  document["release"]["store"] = "S9";
+  EXPECT_THROW(ApplyParameter(document, {"mass", "mass", ""}, 3.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace storesep::sweep

@@ -1,0 +1,129 @@
+#include "tools/storesep/survey_wing_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <ostream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/common/units.hpp"
+#include "engine/config/config_reader.hpp"
+#include "engine/flow/airframe_flow.hpp"
+#include "engine/flow/wing_pylon_loads.hpp"
+#include "engine/flow/wing_pylon_solution.hpp"
+
+namespace storesep::cli {
+namespace {
+
+constexpr int kExitInvalidInput = 2;
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+int RunSurveyWing(const SurveyWingRequest& request, std::ostream& out, std::ostream& err) {
+  const config::LoadResult loaded = config::LoadConfiguration(request.config_file);
+  if (!loaded.configuration) {
+    for (const auto& error : loaded.errors) err << error << '\n';
+    return kExitInvalidInput;
+  }
+  const config::Configuration& config = *loaded.configuration;
+  const auto& airframe = config.airframe;
+  if (!airframe.wing) {
+    err << request.config_file << ": no wing to survey\n";
+    return kExitInvalidInput;
+  }
+  const double mach = request.mach.value_or(config.flight.mach);
+  const double alpha_rad = request.alpha_deg ? units::DegreesToRadians(*request.alpha_deg) : config.flight.alpha_rad;
+  if (!(mach >= 0.0 && mach < 1.0)) {
+    err << "--mach " << mach << ": must be >= 0 and < 1\n";
+    return kExitInvalidInput;
+  }
+
+  // The bodies of the boundary condition: fuselage, racks and every carried store
+  // (wing_pylon_solution.hpp), fitted as AirframeFlow fits them.
+  flow::AirframeFlowOptions body_options;
+  body_options.mach = mach;
+  body_options.store_under_fuselage = true;  // bodies only: the wing is solved below, and timed
+  const flow::AirframeFlow bodies = flow::AirframeFlow::Build(airframe, body_options);
+  std::vector<const flow::PointSourceSet*> sources;
+  for (auto component : {flow::FlowComponent::kFuselage, flow::FlowComponent::kRacks, flow::FlowComponent::kStores}) {
+    for (const auto& set : bodies.Sources(component)) sources.push_back(&set);
+  }
+  const geometry::BodyProfile* fuselage = nullptr;
+  std::optional<geometry::BodyProfile> fuselage_profile;
+  if (airframe.fuselage) {
+    fuselage_profile.emplace(airframe.shapes.at(airframe.fuselage->shape).profile);
+    fuselage = &*fuselage_profile;
+  }
+
+  const auto build_start = std::chrono::steady_clock::now();
+  flow::WingPylonProblem problem = flow::AssembleWingPylonProblem(*airframe.wing, airframe.pylons, fuselage, sources, mach);
+  const double build_s = SecondsSince(build_start);
+  const auto solve_start = std::chrono::steady_clock::now();
+  const flow::WingPylonSolution solution = flow::WingPylonSolution::Solve(std::move(problem));
+  const double solve_s = SecondsSince(solve_start);
+
+  const flow::WingLift lift = flow::CalcWingLift(solution, *airframe.wing, alpha_rad);
+  const auto span = flow::CalcSpanLoad(solution, *airframe.wing, alpha_rad);
+  const auto pylon = flow::CalcPylonSideLoad(solution, *airframe.wing, alpha_rad);
+  const double area = flow::WingReferenceArea(*airframe.wing);
+  const double c_ref = flow::WingReferenceChord(*airframe.wing);
+  const int n_vortices = solution.Lattice().size();
+  const std::string integration =
+      "Kutta-Joukowski on the bound legs, both panels; CL on the reference area; c_ref = S / b (mean geometric chord)";
+
+  if (request.json) {
+    nlohmann::json result = {{"mach", mach},
+                             {"alpha_deg", units::RadiansToDegrees(alpha_rad)},
+                             {"CL", lift.cl},
+                             {"CL_alpha_per_rad", lift.cl_alpha_per_rad},
+                             {"CL_at_zero_alpha", lift.cl_at_zero_alpha},
+                             {"reference_area_m2", area},
+                             {"reference_chord_m", c_ref},
+                             {"reference_area", "trapezoidal planform of both panels from the root (y = 0), fuselage included"},
+                             {"integration", integration},
+                             {"n_vortices", n_vortices},
+                             {"n_images", n_vortices},
+                             {"n_thickness_strips", solution.Strips().wing.size() + solution.Strips().pylon.size()},
+                             {"span_load", nlohmann::json::array()},
+                             {"pylon_side_load", nlohmann::json::array()},
+                             {"build_s", build_s},
+                             {"solve_s", solve_s}};
+    for (const auto& p : span) result["span_load"].push_back({{"eta_over_s", p.eta_over_s}, {"cc_l_over_cref", p.cc_l_over_cref}});
+    for (const auto& p : pylon) {
+      result["pylon_side_load"].push_back({{"pylon", airframe.pylons[static_cast<std::size_t>(p.pylon)].name},
+                                           {"depth_over_height", p.depth_over_height},
+                                           {"cc_y_over_cref", p.cc_y_over_cref}});
+    }
+    out << result.dump(2) << '\n';
+    return 0;
+  }
+  char line[256];
+  std::snprintf(line, sizeof line, "# Mach %.3f, alpha %.3f deg: wing-pylon vortex lattice, %d vortices (+ images)\n",
+                mach, units::RadiansToDegrees(alpha_rad), n_vortices);
+  out << line;
+  std::snprintf(line, sizeof line, "CL = %.5f   CL_alpha = %.5f /rad (%.6f /deg)   CL(alpha=0) = %.5f\n", lift.cl,
+                lift.cl_alpha_per_rad, lift.cl_alpha_per_rad * units::DegreesToRadians(1.0), lift.cl_at_zero_alpha);
+  out << line;
+  std::snprintf(line, sizeof line, "reference area S = %.4f m^2 (both panels from the root), c_ref = S/b = %.4f m\n", area, c_ref);
+  out << line << "# " << integration << '\n';
+  std::snprintf(line, sizeof line, "build %.4f s, solve %.4f s\n", build_s, solve_s);
+  out << line << "# span load (left panel)\n  eta/s   c*c_l/c_ref\n";
+  for (const auto& p : span) {
+    std::snprintf(line, sizeof line, "%7.4f  %10.5f\n", p.eta_over_s, p.cc_l_over_cref);
+    out << line;
+  }
+  if (!pylon.empty()) out << "# pylon side load (left pylons; + is toward +eta)\n  pylon  depth/height  c*c_y/c_ref\n";
+  for (const auto& p : pylon) {
+    std::snprintf(line, sizeof line, "  %-6s %10.4f  %11.5f\n", airframe.pylons[static_cast<std::size_t>(p.pylon)].name.c_str(),
+                  p.depth_over_height, p.cc_y_over_cref);
+    out << line;
+  }
+  return 0;
+}
+
+}  // namespace storesep::cli

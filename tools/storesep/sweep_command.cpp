@@ -1,0 +1,61 @@
+#include "tools/storesep/sweep_command.hpp"
+
+#include <ostream>
+
+#include <memory>
+
+#include "engine/trajectory/simulate.hpp"
+#include "sweep/study_runner.hpp"
+
+namespace storesep::cli {
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitInvalidInput = 2;
+constexpr int kExitRunsFailed = 3;
+
+}  // namespace
+
+sweep::RunFunctionFactory CliRunFunction() {
+  // The executor asks once per worker thread, so each thread owns its workspace.
+  return [] {
+    auto workspace = std::make_shared<trajectory::TrajectoryWorkspace>();
+    return sweep::RunFunction([workspace](const config::Configuration& config, const flow::AirframeFlow& flow) {
+      return trajectory::SimulateTrajectory(flow, trajectory::MakeStoreCase(config), *workspace);
+    });
+  };
+}
+
+const char* CliRunFunctionName() { return "SimulateTrajectory"; }
+
+int RunSweep(const SweepRequest& request, std::ostream& out, std::ostream& err, bool err_is_terminal) {
+  const sweep::StudySpecLoad load = sweep::LoadStudySpec(request.spec_file, request.spec_file);
+  if (!load.spec) {
+    for (const auto& error : load.errors) err << error << '\n';
+    return kExitInvalidInput;
+  }
+  if (request.threads < 0) {
+    err << "--threads " << request.threads << ": must be >= 1\n";
+    return kExitInvalidInput;
+  }
+  const sweep::StudyPlan plan = sweep::PlanStudy(*load.spec);
+  sweep::StudyOptions options;
+  options.threads = request.threads;
+  options.make_run = CliRunFunction();
+  options.info = {request.software_version, request.build_type, CliRunFunctionName()};
+  options.progress = &err;
+  options.progress_terminal = err_is_terminal;
+  sweep::StudyOutcome outcome;
+  try {
+    outcome = sweep::RunStudy(plan, request.output, options);
+  } catch (const std::runtime_error& error) {
+    err << "storesep sweep: " << error.what() << '\n';
+    return kExitInvalidInput;
+  }
+  out << request.output << ": " << outcome.runs << " runs (" << outcome.resumed << " resumed from the log, "
+      << outcome.executed << " recorded now), " << outcome.failed << " failed, " << outcome.flows_built
+      << " AirframeFlows built\n";
+  return outcome.failed > 0 ? kExitRunsFailed : kExitOk;
+}
+
+}  // namespace storesep::cli

@@ -1,0 +1,30 @@
+#pragma once
+// `storesep sweep SPEC -o OUT.h5 [--threads N]`: runs a study (or resumes an interrupted one of
+// the same spec) and writes its HDF5 results.
+
+#include <iosfwd>
+#include <string>
+
+#include "sweep/executor.hpp"
+
+namespace storesep::cli {
+
+struct SweepRequest {
+  std::string spec_file;
+  std::string output;
+  int threads = 0;  ///< 0: all cores
+  std::string software_version;  ///< written to the results file
+  std::string build_type;
+};
+
+/// The trajectory the CLI runs. Until the engine's SimulateTrajectory lands this is the
+/// free-fall stand-in (sweep/free_fall_run.hpp); the results file names it (run_function).
+sweep::RunFunctionFactory CliRunFunction();
+/// The name written to the results file's run_function attribute.
+const char* CliRunFunctionName();
+
+/// Exit status: 0 all runs succeeded, 2 invalid spec or unusable output, 3 some runs failed (their
+/// status and message are in the file), 1 internal error.
+int RunSweep(const SweepRequest& request, std::ostream& out, std::ostream& err, bool err_is_terminal);
+
+}  // namespace storesep::cli
