@@ -12,7 +12,7 @@ target_link_libraries(trajectory_bench PRIVATE storesep::trajectory storesep::co
 target_compile_definitions(trajectory_bench PRIVATE STORESEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(source_doublet_bench source_doublet_bench.cpp)
 target_link_libraries(source_doublet_bench PRIVATE storesep::loads benchmark::benchmark storesep::compile_options)
-add_executable(sweep_bench sweep_bench.cpp)
+add_executable(sweep_bench sweep_bench.cpp ${PROJECT_SOURCE_DIR}/tests/sweep/free_fall_run.cpp)
 target_link_libraries(sweep_bench PRIVATE storesep::sweep benchmark::benchmark storesep::compile_options)
 target_compile_definitions(sweep_bench PRIVATE STORESEP_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(wing_pylon_bench wing_pylon_bench.cpp)

@@ -10,7 +10,7 @@
 
 #include "engine/config/config_reader.hpp"
 #include "sweep/executor.hpp"
-#include "sweep/free_fall_run.hpp"
+#include "tests/sweep/free_fall_run.hpp"
 #include "sweep/planner.hpp"
 
 namespace storesep::sweep {

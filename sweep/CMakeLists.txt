@@ -8,7 +8,6 @@ add_library(storesep_sweep
   dispersion.cpp
   executor.cpp
   flow_builder.cpp
-  free_fall_run.cpp
   hashing.cpp
   hdf5_handles.cpp
   monte_carlo.cpp
@@ -25,7 +24,7 @@ add_library(storesep_sweep
 add_library(storesep::sweep ALIAS storesep_sweep)
 target_include_directories(storesep_sweep SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(storesep_sweep
-  PUBLIC storesep::config storesep::flow Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb ${HDF5_C_LIBRARIES}
+  PUBLIC storesep::config storesep::flow storesep::trajectory Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb ${HDF5_C_LIBRARIES}
          ${HDF5_HL_LIBRARIES}
   PRIVATE storesep::random123 Boost::headers storesep::compile_options)
 target_compile_definitions(storesep_sweep PUBLIC ${HDF5_DEFINITIONS})

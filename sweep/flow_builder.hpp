@@ -15,11 +15,7 @@ namespace storesep::sweep {
 
 using FlowBuilder = std::function<std::shared_ptr<const flow::AirframeFlow>(const config::Configuration&)>;
 
-/// The AirframeFlowOptions of a configuration: its Mach, alpha and released store (removed from
-/// the field), and whether that store is carried under the fuselage.
-flow::AirframeFlowOptions FlowOptionsOf(const config::Configuration& configuration);
-
-/// flow::AirframeFlow::Build with FlowOptionsOf(configuration).
+/// flow::AirframeFlow::Build with trajectory::AirframeFlowOptionsFor(configuration).
 std::shared_ptr<const flow::AirframeFlow> BuildAirframeFlow(const config::Configuration& configuration);
 
 }  // namespace storesep::sweep

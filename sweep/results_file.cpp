@@ -137,7 +137,7 @@ void WriteResultsFile(const std::filesystem::path& path, const StudyPlan& plan, 
       const std::size_t i = first + r;
       const RunOutcome outcome = ReadLoggedOutcome(log, index.offset_of_run[i], log_path.string());
       const auto& result = outcome.result;
-      status[i] = StatusName(result.status);
+      status[i] = trajectory::TrajectoryStatusName(result.status);
       message[i] = result.message;
       t_end[i] = result.t_end_s;
       evaluations[i] = result.derivative_evaluations;

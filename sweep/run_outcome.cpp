@@ -4,19 +4,6 @@ namespace storesep::sweep {
 
 using trajectory::TrajectoryStatus;
 
-const char* StatusName(TrajectoryStatus status) {
-  switch (status) {
-    case TrajectoryStatus::kReachedEndTime: return "reached_end_time";
-    case TrajectoryStatus::kCleared: return "cleared";
-    case TrajectoryStatus::kCollision: return "collision";
-    case TrajectoryStatus::kNonfiniteState: return "nonfinite_state";
-    case TrajectoryStatus::kStepTooSmall: return "step_too_small";
-    case TrajectoryStatus::kInvalidInput: return "invalid_input";
-    case TrajectoryStatus::kInternalError: return "internal_error";
-  }
-  return "internal_error";
-}
-
 bool IsFailure(TrajectoryStatus status) {
   return status == TrajectoryStatus::kInvalidInput || status == TrajectoryStatus::kInternalError ||
          status == TrajectoryStatus::kNonfiniteState || status == TrajectoryStatus::kStepTooSmall;

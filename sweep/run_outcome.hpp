@@ -13,10 +13,6 @@ struct RunOutcome {
   trajectory::TrajectoryResult result;
 };
 
-/// The results-file name of a status ("reached_end_time", ..., "internal_error"); the same
-/// strings as trajectory::TrajectoryStatusName, kept here so sweep/ does not need that
-/// definition before the trajectory library exists.
-const char* StatusName(trajectory::TrajectoryStatus status);
 
 /// Whether the status counts as an errored run for the exit code: the run could not be set up or
 /// did not finish (invalid_input, internal_error, nonfinite_state, step_too_small). Collisions and

@@ -15,7 +15,7 @@ storesep_add_test(NAME sweep_monte_carlo_test
   LABELS verification)
 
 storesep_add_test(NAME sweep_executor_test
-  SOURCES executor_test.cpp
+  SOURCES executor_test.cpp free_fall_run.cpp
   LIBS storesep::sweep
   LABELS end_to_end)
 

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/common/units.hpp"
-#include "sweep/free_fall_run.hpp"
+#include "tests/sweep/free_fall_run.hpp"
 #include "sweep/study_runner.hpp"
 #include "tests/sweep/sweep_test_support.hpp"
 

@@ -17,8 +17,8 @@ struct SweepRequest {
   std::string build_type;
 };
 
-/// The trajectory the CLI runs. Until the engine's SimulateTrajectory lands this is the
-/// free-fall stand-in (sweep/free_fall_run.hpp); the results file names it (run_function).
+/// The trajectory the CLI runs: trajectory::SimulateTrajectory with one workspace per worker
+/// thread; the results file names it (run_function).
 sweep::RunFunctionFactory CliRunFunction();
 /// The name written to the results file's run_function attribute.
 const char* CliRunFunctionName();

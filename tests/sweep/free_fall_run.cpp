@@ -1,4 +1,4 @@
-#include "sweep/free_fall_run.hpp"
+#include "tests/sweep/free_fall_run.hpp"
 
 #include <cmath>
 #include <stdexcept>
