@@ -4,6 +4,7 @@ add_library(storesep_cli
   storesep/points_csv.cpp
   storesep/run_command.cpp
   storesep/survey_flow_command.cpp
+  storesep/survey_loads_command.cpp
   storesep/survey_wing_command.cpp
   storesep/sweep_command.cpp
   storesep/validate_command.cpp

@@ -16,3 +16,8 @@ storesep_add_test(NAME cli_survey_flow_test
   SOURCES survey_flow_test.cpp
   LIBS storesep::cli
   LABELS end_to_end)
+
+storesep_add_test(NAME cli_survey_loads_test
+  SOURCES survey_loads_test.cpp
+  LIBS storesep::cli
+  LABELS end_to_end)

@@ -12,6 +12,7 @@
 #include "tools/storesep/plan_command.hpp"
 #include "tools/storesep/run_command.hpp"
 #include "tools/storesep/survey_flow_command.hpp"
+#include "tools/storesep/survey_loads_command.hpp"
 #include "tools/storesep/survey_wing_command.hpp"
 #include "tools/storesep/sweep_command.hpp"
 #include "tools/storesep/validate_command.hpp"
@@ -52,6 +53,16 @@ int main(int argc, char** argv) {
   survey_wing->add_option("--alpha-deg", wing_request.alpha_deg, "Aircraft angle of attack, degrees (default: the config's)");
   survey_wing->add_flag("--json", wing_request.json, "Print one JSON object");
 
+  storesep::cli::SurveyLoadsRequest loads_request;
+  CLI::App* survey_loads = survey->add_subcommand("loads", "Loads on the released store at carriage or displaced (report figs 16, 17)");
+  survey_loads->add_option("config", loads_request.config_file, "Configuration JSON file")->required();
+  survey_loads->add_option("--mach", loads_request.mach, "Mach number (default: the config's)");
+  survey_loads->add_option("--alpha-deg", loads_request.alpha_deg, "Angle of attack, degrees, or a grid from:step:to");
+  survey_loads->add_option("--dz-over-d", loads_request.dz_over_d, "Drop below carriage in store diameters, or a grid from:step:to");
+  survey_loads->add_option("--attitude-deg", loads_request.attitude_deg, "Attitude change psi,theta,phi from carriage, degrees")
+      ->delimiter(',');
+  survey_loads->add_flag("--json", loads_request.json, "Print one JSON object");
+
   storesep::cli::RunRequest run_request;
   CLI::App* run = app.add_subcommand("run", "One trajectory of the configuration's released store");
   run->add_option("config", run_request.config_file, "Configuration JSON file")->required();
@@ -83,6 +94,7 @@ int main(int argc, char** argv) {
     if (*plan) return storesep::cli::RunPlan(plan_spec, plan_json, std::cout, std::cerr);
     if (*sweep) return storesep::cli::RunSweep(sweep_request, std::cout, std::cerr, isatty(STDERR_FILENO) != 0);
     if (*run) return storesep::cli::RunTrajectory(run_request, std::cout, std::cerr);
+    if (*survey_loads) return storesep::cli::RunSurveyLoads(loads_request, std::cout, std::cerr);
     if (*survey_flow) return storesep::cli::RunSurveyFlow(flow_request, std::cout, std::cerr);
     if (*survey_wing) return storesep::cli::RunSurveyWing(wing_request, std::cout, std::cerr);
   } catch (const std::exception& error) {
