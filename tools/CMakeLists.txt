@@ -5,6 +5,7 @@ add_library(storesep_cli
   storesep/run_command.cpp
   storesep/survey_flow_command.cpp
   storesep/survey_loads_command.cpp
+  storesep/trajectory_h5.cpp
   storesep/survey_wing_command.cpp
   storesep/sweep_command.cpp
   storesep/validate_command.cpp

@@ -21,3 +21,8 @@ storesep_add_test(NAME cli_survey_loads_test
   SOURCES survey_loads_test.cpp
   LIBS storesep::cli
   LABELS end_to_end)
+
+add_test(NAME cli_run_h5py
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_run_h5.py $<TARGET_FILE:storesep>
+          ${PROJECT_SOURCE_DIR}/configs/single_sc_unfinned.json)
+set_tests_properties(cli_run_h5py PROPERTIES LABELS end_to_end)

@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
   storesep::cli::RunRequest run_request;
   CLI::App* run = app.add_subcommand("run", "One trajectory of the configuration's released store");
   run->add_option("config", run_request.config_file, "Configuration JSON file")->required();
-  run->add_option("-o,--output", run_request.output_file, "Write the time history (.csv)");
+  run->add_option("-o,--output", run_request.output_file, "Write the time history (.h5 or .csv)");
   run->add_flag("--json", run_request.json, "Print the summary and history as one JSON object");
 
   std::string plan_spec;

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <ostream>
 
 #include <nlohmann/json.hpp>
@@ -9,6 +10,7 @@
 #include "engine/common/units.hpp"
 #include "engine/config/config_reader.hpp"
 #include "engine/trajectory/simulate.hpp"
+#include "tools/storesep/trajectory_h5.hpp"
 
 namespace storesep::cli {
 namespace {
@@ -97,8 +99,9 @@ int RunTrajectory(const RunRequest& request, std::ostream& out, std::ostream& er
     err << request.config_file << ": /release: a trajectory needs a released store\n";
     return kExitInvalidInput;
   }
-  if (!request.output_file.empty() && !request.output_file.ends_with(".csv")) {
-    err << "-o " << request.output_file << ": the time history is written as .csv (HDF5 comes from `storesep sweep`)\n";
+  const bool to_h5 = request.output_file.ends_with(".h5");
+  if (!request.output_file.empty() && !to_h5 && !request.output_file.ends_with(".csv")) {
+    err << "-o " << request.output_file << ": must end in .h5 or .csv\n";
     return kExitInvalidInput;
   }
   const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, trajectory::AirframeFlowOptionsFor(config));
@@ -109,7 +112,16 @@ int RunTrajectory(const RunRequest& request, std::ostream& out, std::ostream& er
   trajectory::TrajectoryWorkspace workspace;
   const trajectory::TrajectoryResult result = trajectory::SimulateTrajectory(airframe, store_case, workspace);
 
-  if (!request.output_file.empty() && !WriteCsv(result.history, request.output_file)) {
+  if (to_h5) {
+    std::ifstream config_in(request.config_file);
+    const std::string config_text((std::istreambuf_iterator<char>(config_in)), std::istreambuf_iterator<char>());
+    try {
+      WriteTrajectoryH5(result, config_text, request.output_file);
+    } catch (const std::exception& error) {
+      err << "-o " << request.output_file << ": " << error.what() << '\n';
+      return kExitInvalidInput;
+    }
+  } else if (!request.output_file.empty() && !WriteCsv(result.history, request.output_file)) {
     err << "-o " << request.output_file << ": cannot write the file\n";
     return kExitInvalidInput;
   }

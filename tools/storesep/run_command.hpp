@@ -1,5 +1,5 @@
 #pragma once
-// `storesep run CONFIG [-o traj.csv] [--json]`: one trajectory of the configuration's released
+// `storesep run CONFIG [-o traj.h5 | traj.csv] [--json]`: one trajectory of the configuration's released
 // store, its summary on the terminal and its time history in a file or as JSON.
 
 #include <iosfwd>
@@ -9,7 +9,7 @@ namespace storesep::cli {
 
 struct RunRequest {
   std::string config_file;
-  std::string output_file;  ///< .csv; empty: none
+  std::string output_file;  ///< .h5 or .csv; empty: none
   bool json = false;
 };
 

@@ -1,0 +1,35 @@
+#!/usr/bin/python3
+"""`storesep run CONFIG -o traj.h5` writes a file h5py reads without custom code: the contract
+channels with units attached to the time scale, and the summary in attributes."""
+import os
+import subprocess
+import sys
+import tempfile
+
+import h5py
+import numpy
+
+program, config = sys.argv[1], sys.argv[2]
+with tempfile.TemporaryDirectory() as folder:
+    path = os.path.join(folder, "traj.h5")
+    subprocess.run([program, "run", config, "-o", path], check=True, stdout=subprocess.DEVNULL)
+    failures = []
+    with h5py.File(path, "r") as f:
+        if f.attrs["status"] != "reached_end_time":
+            failures.append(f"status {f.attrs['status']}")
+        t = f["t_s"][:]
+        for name, unit in [("dxi_m", "m"), ("deta_m", "m"), ("dzeta_m", "m"), ("dpsi_deg", "deg"),
+                           ("dtheta_deg", "deg"), ("dphi_deg", "deg"), ("CN", "1")]:
+            d = f["history/" + name]
+            if d.attrs["units"] != unit:
+                failures.append(f"{name}: units {d.attrs['units']}")
+            if d.shape != t.shape or list(d.dims[0].keys()) != ["time"]:
+                failures.append(f"{name}: not on the time scale")
+            if not numpy.all(numpy.isfinite(d[:])):
+                failures.append(f"{name}: non-finite values")
+        if not (f["history/dzeta_m"][-1] > f["history/dzeta_m"][0]):
+            failures.append("the released store does not fall")
+    for failure in failures:
+        print("FAIL:", failure)
+    print(f"checked {path}: {len(failures)} failures")
+    sys.exit(1 if failures else 0)
