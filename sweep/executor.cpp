@@ -96,16 +96,16 @@ ExecutionSummary ExecuteRuns(const StudyPlan& plan, const std::vector<bool>& don
     tbb::enumerable_thread_specific<RunFunction> run_functions([&] { return make_run(); });
     tbb::parallel_for(std::size_t{0}, plan.flows.size(), [&](std::size_t g) {
       const FlowGroup& group = plan.flows[g];
-      std::vector<std::uint64_t> todo;
+      std::vector<std::uint64_t> pending_ids;
       for (std::uint64_t id : group.runs) {
-        if (!is_done(id)) todo.push_back(id);
+        if (!is_done(id)) pending_ids.push_back(id);
       }
-      if (todo.empty()) return;
+      if (pending_ids.empty()) return;
       std::shared_ptr<const flow::AirframeFlow> flow;
       std::optional<trajectory::TrajectoryResult> build_failure;
       {
         // Any valid run of the group describes the same airframe, Mach, alpha and store.
-        const MaterializedRun first = MaterializeRun(plan, plan.runs[todo.front()]);
+        const MaterializedRun first = MaterializeRun(plan, plan.runs[pending_ids.front()]);
         ++flows_built;
         try {
           if (!first.configuration) throw std::invalid_argument(first.error);
@@ -116,8 +116,8 @@ ExecutionSummary ExecuteRuns(const StudyPlan& plan, const std::vector<bool>& don
           build_failure = FailedResult(TrajectoryStatus::kInternalError, std::string("AirframeFlow: ") + error.what());
         }
       }
-      tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t k) {
-        const std::uint64_t id = todo[k];
+      tbb::parallel_for(std::size_t{0}, pending_ids.size(), [&](std::size_t k) {
+        const std::uint64_t id = pending_ids[k];
         if (!claim()) return;
         if (build_failure) {
           emit(id, *build_failure);
