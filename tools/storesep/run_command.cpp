@@ -9,14 +9,13 @@
 
 #include "engine/common/units.hpp"
 #include "engine/config/config_reader.hpp"
+#include "tools/storesep/exit_codes.hpp"
 #include "engine/trajectory/simulate.hpp"
 #include "tools/storesep/trajectory_h5.hpp"
 
 namespace storesep::cli {
 namespace {
 
-constexpr int kExitInternalError = 1;
-constexpr int kExitInvalidInput = 2;
 
 bool WriteCsv(const trajectory::TimeHistory& history, const std::string& path) {
   std::ofstream out(path);
@@ -89,12 +88,9 @@ void PrintSummary(const trajectory::TrajectoryResult& r, std::ostream& out) {
 }  // namespace
 
 int RunTrajectory(const RunRequest& request, std::ostream& out, std::ostream& err) {
-  const config::LoadResult loaded = config::LoadConfiguration(request.config_file);
-  if (!loaded.configuration) {
-    for (const auto& error : loaded.errors) err << error << '\n';
-    return kExitInvalidInput;
-  }
-  const config::Configuration& config = *loaded.configuration;
+  const auto loaded = LoadConfigurationOrReport(request.config_file, err);
+  if (!loaded) return kExitInvalidInput;
+  const config::Configuration& config = *loaded;
   if (!config.release) {
     err << request.config_file << ": /release: a trajectory needs a released store\n";
     return kExitInvalidInput;

@@ -8,13 +8,13 @@
 
 #include "engine/common/units.hpp"
 #include "engine/config/config_reader.hpp"
+#include "tools/storesep/exit_codes.hpp"
 #include "engine/flow/airframe_flow.hpp"
 #include "tools/storesep/points_csv.hpp"
 
 namespace storesep::cli {
 namespace {
 
-constexpr int kExitInvalidInput = 2;
 
 /// Flow angles of the total local flow relative to the fuselage axis, as a store at zero
 /// incidence would see them: the air moves relative to the aircraft with velocity
@@ -34,12 +34,9 @@ FlowAngles AnglesOf(double alpha_rad, const Vec3& u_over_v) {
 }  // namespace
 
 int RunSurveyFlow(const SurveyFlowRequest& request, std::ostream& out, std::ostream& err) {
-  const config::LoadResult loaded = config::LoadConfiguration(request.config_file);
-  if (!loaded.configuration) {
-    for (const auto& error : loaded.errors) err << error << '\n';
-    return kExitInvalidInput;
-  }
-  const config::Configuration& config = *loaded.configuration;
+  const auto loaded = LoadConfigurationOrReport(request.config_file, err);
+  if (!loaded) return kExitInvalidInput;
+  const config::Configuration& config = *loaded;
   flow::AirframeFlowOptions options;
   options.mach = request.mach.value_or(config.flight.mach);
   options.alpha_rad = request.alpha_deg ? units::DegreesToRadians(*request.alpha_deg) : config.flight.alpha_rad;

@@ -9,13 +9,13 @@
 
 #include "engine/common/units.hpp"
 #include "engine/config/config_reader.hpp"
+#include "tools/storesep/exit_codes.hpp"
 #include "engine/dynamics/attitude.hpp"
 #include "engine/trajectory/store_aerodynamics.hpp"
 
 namespace storesep::cli {
 namespace {
 
-constexpr int kExitInvalidInput = 2;
 
 nlohmann::json ToJson(const loads::LoadCoefficients& c) {
   return {{"CN", c.normal}, {"CY", c.side}, {"Cm", c.pitch}, {"Cn", c.yaw}, {"Cl", c.roll}};
@@ -48,12 +48,9 @@ std::vector<double> ParseGrid(const std::string& text) {
 }
 
 int RunSurveyLoads(const SurveyLoadsRequest& request, std::ostream& out, std::ostream& err) {
-  const config::LoadResult loaded = config::LoadConfiguration(request.config_file);
-  if (!loaded.configuration) {
-    for (const auto& error : loaded.errors) err << error << '\n';
-    return kExitInvalidInput;
-  }
-  config::Configuration config = *loaded.configuration;
+  const auto loaded = LoadConfigurationOrReport(request.config_file, err);
+  if (!loaded) return kExitInvalidInput;
+  config::Configuration config = *loaded;
   if (!config.release) {
     err << request.config_file << ": /release: the loads survey is of the released store\n";
     return kExitInvalidInput;

@@ -9,6 +9,7 @@
 
 #include "engine/common/units.hpp"
 #include "engine/config/config_reader.hpp"
+#include "tools/storesep/exit_codes.hpp"
 #include "engine/flow/airframe_flow.hpp"
 #include "engine/flow/wing_pylon_loads.hpp"
 #include "engine/flow/wing_pylon_solution.hpp"
@@ -16,7 +17,6 @@
 namespace storesep::cli {
 namespace {
 
-constexpr int kExitInvalidInput = 2;
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -25,12 +25,9 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 int RunSurveyWing(const SurveyWingRequest& request, std::ostream& out, std::ostream& err) {
-  const config::LoadResult loaded = config::LoadConfiguration(request.config_file);
-  if (!loaded.configuration) {
-    for (const auto& error : loaded.errors) err << error << '\n';
-    return kExitInvalidInput;
-  }
-  const config::Configuration& config = *loaded.configuration;
+  const auto loaded = LoadConfigurationOrReport(request.config_file, err);
+  if (!loaded) return kExitInvalidInput;
+  const config::Configuration& config = *loaded;
   const auto& airframe = config.airframe;
   if (!airframe.wing) {
     err << request.config_file << ": no wing to survey\n";
