@@ -33,32 +33,58 @@ double TriangleSolidAngle(const Vec3& ra, const Vec3& rb, const Vec3& rc) {
   return -2.0 * std::atan2(triple, d);
 }
 
-SheetTerms CalcSheetTerms(const SourceStrip& strip, const Vec3& p_field_I) {
+// The parts of SheetTerms that depend on the strip alone (computed once per strip in batches).
+struct StripGeometry {
+  Vec3 normal;
+  std::array<Vec3, 4> outward;
+  std::array<double, 4> length;
+  double size{0.0};
+};
+
+StripGeometry GeometryOf(const SourceStrip& strip) {
+  const auto& q = strip.vertices_I;
+  StripGeometry g;
+  g.normal = (q[2] - q[0]).cross(q[3] - q[1]).normalized();
+  for (int k = 0; k < 4; ++k) {
+    const Vec3 edge = q[(k + 1) % 4] - q[k];
+    g.length[k] = edge.norm();
+    g.size = std::max(g.size, g.length[k]);
+    g.outward[k] = edge.cross(g.normal) / g.length[k];
+  }
+  return g;
+}
+
+SheetTerms CalcSheetTerms(const SourceStrip& strip, const StripGeometry& g, const Vec3& p_field_I) {
   const auto& q = strip.vertices_I;
   SheetTerms t;
-  t.normal = (q[2] - q[0]).cross(q[3] - q[1]).normalized();
+  t.normal = g.normal;
+  t.outward = g.outward;
   std::array<Vec3, 4> r;
   std::array<double, 4> rn;
-  double size = 0.0;
   for (int k = 0; k < 4; ++k) {
     r[k] = q[k] - p_field_I;
     rn[k] = r[k].norm();
   }
   for (int k = 0; k < 4; ++k) {
-    const int k1 = (k + 1) % 4;
-    const Vec3 edge = q[k1] - q[k];
-    const double length = edge.norm();
-    size = std::max(size, length);
-    t.outward[k] = edge.cross(t.normal) / length;
     t.inside[k] = t.outward[k].dot(r[k]);
     // ln((r_k + r_k1 + d) / (r_k + r_k1 - d)) without the cancellation far from the edge.
-    t.line[k] = 2.0 * std::atanh(length / (rn[k] + rn[k1]));
+    t.line[k] = 2.0 * std::atanh(g.length[k] / (rn[k] + rn[(k + 1) % 4]));
   }
   t.height = t.normal.dot(p_field_I - q[0]);
-  if (std::abs(t.height) > kOnPlaneTolerance * size) {
+  if (std::abs(t.height) > kOnPlaneTolerance * g.size) {
     t.solid_angle = TriangleSolidAngle(r[0], r[1], r[2]) + TriangleSolidAngle(r[0], r[2], r[3]);
   }
   return t;
+}
+
+SheetTerms CalcSheetTerms(const SourceStrip& strip, const Vec3& p_field_I) {
+  return CalcSheetTerms(strip, GeometryOf(strip), p_field_I);
+}
+
+Vec3 SheetVelocity(const SourceStrip& strip, const SheetTerms& t) {
+  Vec3 v = t.solid_angle * t.normal;
+  for (int k = 0; k < 4; ++k) v += t.line[k] * t.outward[k];
+  return kInv4Pi * strip.strength_m_s * v;
 }
 
 }  // namespace
@@ -99,20 +125,20 @@ double CalcSourceStripPotential(const SourceStrip& strip, const Vec3& p_field_I)
 }
 
 Vec3 CalcSourceStripVelocity(const SourceStrip& strip, const Vec3& p_field_I) {
-  const SheetTerms t = CalcSheetTerms(strip, p_field_I);
-  Vec3 v = t.solid_angle * t.normal;
-  for (int k = 0; k < 4; ++k) v += t.line[k] * t.outward[k];
-  return kInv4Pi * strip.strength_m_s * v;
+  return SheetVelocity(strip, CalcSheetTerms(strip, p_field_I));
 }
 
 void AddSourceStripVelocity(std::span<const SourceStrip> strips, const Vec3Batch& p_field_I, Vec3Batch& v_field_I) {
   assert(v_field_I.size() == p_field_I.size());
-  for (Eigen::Index i = 0; i < p_field_I.size(); ++i) {
-    Vec3 v = Vec3::Zero();
-    for (const SourceStrip& strip : strips) v += CalcSourceStripVelocity(strip, p_field_I(i));
-    v_field_I.x(i) += v.x();
-    v_field_I.y(i) += v.y();
-    v_field_I.z(i) += v.z();
+  // Strip-outer order: each strip's geometry is computed once per batch, not once per point.
+  for (const SourceStrip& strip : strips) {
+    const StripGeometry geometry = GeometryOf(strip);
+    for (Eigen::Index i = 0; i < p_field_I.size(); ++i) {
+      const Vec3 v = SheetVelocity(strip, CalcSheetTerms(strip, geometry, p_field_I(i)));
+      v_field_I.x(i) += v.x();
+      v_field_I.y(i) += v.y();
+      v_field_I.z(i) += v.z();
+    }
   }
 }
 
