@@ -190,18 +190,11 @@ class ConfigChecker {
     for (std::size_t i = 0; i < config_.airframe.racks.size(); ++i) {
       const auto& rack = config_.airframe.racks[i];
       const std::string pointer = "/racks/" + std::to_string(i);
-      if (!PylonNamed(rack.pylon)) Report(d_, pointer + "/pylon", Quoted(rack.pylon), "no pylon of that name in /pylons");
+      if (!config_.airframe.FindPylon(rack.pylon)) Report(d_, pointer + "/pylon", Quoted(rack.pylon), "no pylon of that name in /pylons");
       if (const BodyProfile* profile = Shape(rack.shape, pointer + "/shape")) {
         bodies_.push_back({"rack " + Quoted(rack.name), pointer, profile, rack.placement, false});
       }
     }
-  }
-
-  const geometry::PylonDescription* PylonNamed(const std::string& name) const {
-    for (const auto& pylon : config_.airframe.pylons) {
-      if (pylon.name == name) return &pylon;
-    }
-    return nullptr;
   }
 
   void CheckStoreTypes() {
@@ -239,8 +232,8 @@ class ConfigChecker {
       const auto& store = config_.airframe.stores[i];
       const std::string pointer = "/stores/" + std::to_string(i);
       if (!names.insert(store.name).second) Report(d_, pointer + "/name", Quoted(store.name), "duplicate store name");
-      if (!store.carried_on.empty() && !PylonNamed(store.carried_on) &&
-          std::none_of(config_.airframe.racks.begin(), config_.airframe.racks.end(), [&](const auto& r) { return r.name == store.carried_on; })) {
+      if (!store.carried_on.empty() && !config_.airframe.FindPylon(store.carried_on) &&
+          !config_.airframe.FindRack(store.carried_on)) {
         Report(d_, pointer + "/carried_on", Quoted(store.carried_on), "no pylon or rack of that name");
       }
       const auto type = config_.airframe.store_types.find(store.type);

@@ -15,7 +15,7 @@ struct ComponentIntegrals {
   double crossflow_force = 0.0, crossflow_moment = 0.0;
 };
 
-ComponentIntegrals Integrate(const BodyStations& st, const Eigen::ArrayXd& c, const Eigen::ArrayXd& crossflow_speed,
+ComponentIntegrals Integrate(const BodyStations& st, const Eigen::ArrayXd& c, const AxialVelocities& velocities,
                              double x_moment) {
   ComponentIntegrals out;
   const Eigen::Index n = st.node_count;
@@ -43,7 +43,10 @@ ComponentIntegrals Integrate(const BodyStations& st, const Eigen::ArrayXd& c, co
 
   // Report eq 51-54 (viscous crossflow) from x_s,0 to the base.
   const Eigen::Index nc = n - ns;
-  const auto crossflow = w.tail(nc) * a.tail(nc) * crossflow_speed.head(n).tail(nc) * cn.tail(nc);
+  // Eq 55 as a lazy expression: this runs at every integrator stage and must not allocate.
+  const auto crossflow_speed =
+      (velocities.v_star.head(n).tail(nc).square() + velocities.w_star.head(n).tail(nc).square()).sqrt();
+  const auto crossflow = w.tail(nc) * a.tail(nc) * crossflow_speed * cn.tail(nc);
   out.crossflow_force = crossflow.sum();
   out.crossflow_moment = (crossflow * lever.tail(nc)).sum();
   return out;
@@ -53,9 +56,8 @@ ComponentIntegrals Integrate(const BodyStations& st, const Eigen::ArrayXd& c, co
 
 BodyLoadBreakdown ComputeBodyLoads(const BodyStations& stations, const AxialVelocities& velocities,
                                    const ReferenceGeometry& reference, double crossflow_drag_coefficient) {
-  const Eigen::ArrayXd crossflow_speed = (velocities.v_star.square() + velocities.w_star.square()).sqrt();  // eq 55
-  const ComponentIntegrals normal = Integrate(stations, velocities.w_star, crossflow_speed, reference.moment_center_m);
-  const ComponentIntegrals side = Integrate(stations, velocities.v_star, crossflow_speed, reference.moment_center_m);
+  const ComponentIntegrals normal = Integrate(stations, velocities.w_star, velocities, reference.moment_center_m);
+  const ComponentIntegrals side = Integrate(stations, velocities.v_star, velocities, reference.moment_center_m);
 
   const double potential_force = 2.0 * kPi / reference.area_m2;
   const double potential_moment = potential_force / reference.length_m;

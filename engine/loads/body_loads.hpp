@@ -3,7 +3,8 @@
 // the velocity field sampled along the axis (report 5.2): buoyancy (eq 42-45), slender body up
 // to the separation station (eq 46-49) and viscous crossflow behind it (eq 51-55).
 //
-// Thread safety: pure functions; no allocation except in LoadDistribution.
+// Thread safety: pure functions; ComputeBodyLoads does not allocate (it runs at every integrator
+// stage), ComputeLoadDistribution does.
 
 #include <Eigen/Core>
 
