@@ -107,6 +107,9 @@ def main():
         for attribute in ("source", "target", "unit_system"):
             if attribute not in d.attrs:
                 fail(f"inputs/{name}: attribute {attribute} missing")
+    order = json.loads(inputs.attrs.get("order_json", "null"))
+    if order is None or sorted(order) != sorted(inputs.keys()):
+        fail(f"inputs: attribute order_json {order} must list every input column once")
     if spec is not None:
         expected = [a.get("parameter") or a.get("name") or a["pointer"][1:].replace("/", ".")
                     for a in spec.get("sweep", {}).get("axes", []) + spec.get("monte_carlo", {}).get("dispersions", [])]

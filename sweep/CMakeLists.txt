@@ -11,6 +11,7 @@ add_library(storesep_sweep
   hashing.cpp
   hdf5_handles.cpp
   monte_carlo.cpp
+  output_grid.cpp
   parameters.cpp
   planner.cpp
   progress_meter.cpp
@@ -18,6 +19,7 @@ add_library(storesep_sweep
   results_file.cpp
   run_outcome.cpp
   sobol.cpp
+  stored_run.cpp
   study_runner.cpp
   study_spec.cpp
 )

@@ -67,4 +67,24 @@ std::string ReadStringAttribute(hid_t object, const std::string& name) {
   return value;
 }
 
+namespace {
+
+template <class T>
+T ReadNumericAttribute(hid_t object, const std::string& name, hid_t memory_type) {
+  Handle attribute(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose, "open attribute " + name);
+  T value{};
+  Check(H5Aread(attribute, memory_type, &value), "read attribute " + name);
+  return value;
+}
+
+}  // namespace
+
+double ReadDoubleAttribute(hid_t object, const std::string& name) {
+  return ReadNumericAttribute<double>(object, name, H5T_NATIVE_DOUBLE);
+}
+
+std::int64_t ReadIntAttribute(hid_t object, const std::string& name) {
+  return ReadNumericAttribute<std::int64_t>(object, name, H5T_NATIVE_INT64);
+}
+
 }  // namespace storesep::sweep::h5

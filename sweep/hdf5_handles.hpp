@@ -43,7 +43,9 @@ void WriteAttribute(hid_t object, const std::string& name, const std::string& va
 void WriteAttribute(hid_t object, const std::string& name, double value);
 void WriteAttribute(hid_t object, const std::string& name, std::int64_t value);
 
-/// Reads a string attribute (throws if absent).
+/// Reads a scalar attribute (throws if absent).
 std::string ReadStringAttribute(hid_t object, const std::string& name);
+double ReadDoubleAttribute(hid_t object, const std::string& name);
+std::int64_t ReadIntAttribute(hid_t object, const std::string& name);
 
 }  // namespace storesep::sweep::h5

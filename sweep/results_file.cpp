@@ -10,6 +10,7 @@
 
 #include "sweep/hashing.hpp"
 #include "sweep/hdf5_handles.hpp"
+#include "sweep/output_grid.hpp"
 
 namespace storesep::sweep {
 namespace {
@@ -152,17 +153,9 @@ void WriteResultsFile(const std::filesystem::path& path, const StudyPlan& plan, 
       max_phi[i] = ran ? result.maxima.max_abs_dphi_rad : kNaN;
       max_q[i] = ran ? result.maxima.max_abs_q_radps : kNaN;
       max_r[i] = ran ? result.maxima.max_abs_r_radps : kNaN;
-      // Samples land on the common grid by their time; the valid length counts leading samples.
-      std::vector<std::ptrdiff_t> slot(result.history.t_s.size(), -1);
-      std::int64_t length = 0;
-      for (std::size_t k = 0; k < slot.size(); ++k) {
-        const double j = std::round(result.history.t_s[k] / plan.output_interval_s);
-        if (j >= 0 && j < static_cast<double>(nt)) {
-          slot[k] = static_cast<std::ptrdiff_t>(j);
-          length = std::max<std::int64_t>(length, slot[k] + 1);
-        }
-      }
-      valid_length[i] = length;
+      const GridSlots grid = SlotsOnGrid(result.history.t_s, plan.output_interval_s, nt);
+      const std::vector<std::ptrdiff_t>& slot = grid.slot;
+      valid_length[i] = static_cast<std::int64_t>(grid.valid_length);
       for (std::size_t c = 0; c < channel_sets.size(); ++c) {
         const trajectory::Channel* channel = result.history.Find(plan.spec.outputs.channels[c]);
         if (!channel) continue;
@@ -238,6 +231,10 @@ void WriteResultsFile(const std::filesystem::path& path, const StudyPlan& plan, 
 
   // Realized inputs, one column per sweep axis and dispersion.
   Handle inputs = Group(file, "inputs");
+  // The order in which RunDocument applies the inputs (HDF5 lists datasets by name).
+  json order = json::array();
+  for (const PlanParameter& parameter : plan.parameters) order.push_back(parameter.target.name);
+  h5::WriteAttribute(inputs, "order_json", order.dump());
   for (std::size_t p = 0; p < plan.parameters.size(); ++p) {
     const PlanParameter& parameter = plan.parameters[p];
     Handle column;

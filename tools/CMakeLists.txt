@@ -2,10 +2,12 @@
 add_library(storesep_cli
   storesep/plan_command.cpp
   storesep/points_csv.cpp
+  storesep/rerun_command.cpp
   storesep/run_command.cpp
   storesep/survey_flow_command.cpp
   storesep/survey_loads_command.cpp
   storesep/trajectory_h5.cpp
+  storesep/trajectory_report.cpp
   storesep/survey_wing_command.cpp
   storesep/sweep_command.cpp
   storesep/validate_command.cpp

@@ -24,12 +24,15 @@ add_test(NAME sweep_study_schema_python
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/sweep/check_study_schema.py)
 set_tests_properties(sweep_study_schema_python PROPERTIES LABELS unit)
 
-# The CLI on a bundled study, and its HDF5 file read back by h5py against hdf5_layout.md.
+# The CLI on a bundled study, its HDF5 file read back by h5py against hdf5_layout.md, and
+# `storesep rerun` of one of its runs.
 set(sweep_e2e_dir ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli)
 add_test(NAME sweep_cli_results_h5py
   COMMAND /bin/sh -c "rm -rf '${sweep_e2e_dir}' && mkdir -p '${sweep_e2e_dir}' && \
 '$<TARGET_FILE:storesep>' plan '${PROJECT_SOURCE_DIR}/configs/studies/smoke_study.json' > '${sweep_e2e_dir}/plan.txt' && \
 '$<TARGET_FILE:storesep>' sweep '${PROJECT_SOURCE_DIR}/configs/studies/smoke_study.json' -o '${sweep_e2e_dir}/out.h5' --threads 2 && \
 /usr/bin/python3 '${PROJECT_SOURCE_DIR}/results_schema/check_results_file.py' '${sweep_e2e_dir}/out.h5' \
-  '${PROJECT_SOURCE_DIR}/configs/studies/smoke_study.json'")
+  '${PROJECT_SOURCE_DIR}/configs/studies/smoke_study.json' && \
+/usr/bin/python3 '${PROJECT_SOURCE_DIR}/tests/sweep/check_rerun.py' '$<TARGET_FILE:storesep>' '${sweep_e2e_dir}/out.h5' \
+  '${sweep_e2e_dir}'")
 set_tests_properties(sweep_cli_results_h5py PROPERTIES LABELS end_to_end)

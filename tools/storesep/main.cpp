@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "tools/storesep/plan_command.hpp"
+#include "tools/storesep/rerun_command.hpp"
 #include "tools/storesep/run_command.hpp"
 #include "tools/storesep/survey_flow_command.hpp"
 #include "tools/storesep/survey_loads_command.hpp"
@@ -83,6 +84,13 @@ int main(int argc, char** argv) {
   sweep->add_option("-o,--output", sweep_request.output, "Results file (.h5)")->required();
   sweep->add_option("--threads", sweep_request.threads, "Worker threads (default: all cores)");
 
+  storesep::cli::RerunRequest rerun_request;
+  CLI::App* rerun = app.add_subcommand("rerun", "Reproduce one run of a finished study from its results file");
+  rerun->add_option("results", rerun_request.results_file, "Study results file (.h5) written by storesep sweep")->required();
+  rerun->add_option("--run", rerun_request.run_id, "Run id (row of /runs)")->required();
+  rerun->add_option("-o,--output", rerun_request.output_file, "Write the full time history (.h5 or .csv)");
+  rerun->add_flag("--json", rerun_request.json, "Print the summary, history and reproduction check as one JSON object");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -94,6 +102,7 @@ int main(int argc, char** argv) {
     if (*plan) return storesep::cli::RunPlan(plan_spec, plan_json, std::cout, std::cerr);
     if (*sweep) return storesep::cli::RunSweep(sweep_request, std::cout, std::cerr, isatty(STDERR_FILENO) != 0);
     if (*run) return storesep::cli::RunTrajectory(run_request, std::cout, std::cerr);
+    if (*rerun) return storesep::cli::RerunStudyRun(rerun_request, std::cout, std::cerr);
     if (*survey_loads) return storesep::cli::RunSurveyLoads(loads_request, std::cout, std::cerr);
     if (*survey_flow) return storesep::cli::RunSurveyFlow(flow_request, std::cout, std::cerr);
     if (*survey_wing) return storesep::cli::RunSurveyWing(wing_request, std::cout, std::cerr);

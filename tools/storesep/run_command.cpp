@@ -12,80 +12,9 @@
 #include "tools/storesep/exit_codes.hpp"
 #include "engine/trajectory/simulate.hpp"
 #include "tools/storesep/trajectory_h5.hpp"
+#include "tools/storesep/trajectory_report.hpp"
 
 namespace storesep::cli {
-namespace {
-
-
-bool WriteCsv(const trajectory::TimeHistory& history, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) return false;
-  out << "t_s";
-  for (const auto& channel : history.channels) out << ',' << channel.name;
-  out << '\n';
-  out.precision(12);
-  for (std::size_t i = 0; i < history.t_s.size(); ++i) {
-    out << history.t_s[i];
-    for (const auto& channel : history.channels) out << ',' << channel.values[i];
-    out << '\n';
-  }
-  return static_cast<bool>(out);
-}
-
-nlohmann::json ToJson(const trajectory::TrajectoryResult& r) {
-  nlohmann::json history = {{"t_s", r.history.t_s}};
-  for (const auto& channel : r.history.channels) history[channel.name] = channel.values;
-  return {{"status", trajectory::TrajectoryStatusName(r.status)},
-          {"message", r.message},
-          {"t_end_s", r.t_end_s},
-          {"derivative_evaluations", r.derivative_evaluations},
-          {"accepted_steps", r.accepted_steps},
-          {"end_of_stroke",
-           r.end_of_stroke.reached
-               ? nlohmann::json{{"t_s", r.end_of_stroke.t_s},
-                                {"w_mps", r.end_of_stroke.w_mps},
-                                {"q_degps", units::RadiansToDegrees(r.end_of_stroke.q_radps)}}
-               : nlohmann::json(nullptr)},
-          {"maxima",
-           {{"max_abs_dtheta_deg", units::RadiansToDegrees(r.maxima.max_abs_dtheta_rad)},
-            {"max_abs_dpsi_deg", units::RadiansToDegrees(r.maxima.max_abs_dpsi_rad)},
-            {"max_abs_dphi_deg", units::RadiansToDegrees(r.maxima.max_abs_dphi_rad)},
-            {"max_abs_q_degps", units::RadiansToDegrees(r.maxima.max_abs_q_radps)},
-            {"max_abs_r_degps", units::RadiansToDegrees(r.maxima.max_abs_r_radps)}}},
-          {"history", history}};
-}
-
-void PrintSummary(const trajectory::TrajectoryResult& r, std::ostream& out) {
-  char line[256];
-  out << "status: " << trajectory::TrajectoryStatusName(r.status) << " (" << r.message << ")\n";
-  std::snprintf(line, sizeof line, "t_end %.4f s, %d accepted steps, %d load evaluations\n", r.t_end_s, r.accepted_steps,
-                r.derivative_evaluations);
-  out << line;
-  if (r.end_of_stroke.reached) {
-    std::snprintf(line, sizeof line, "end of stroke: t %.5f s, w %.4f m/s, q %.3f deg/s\n", r.end_of_stroke.t_s,
-                  r.end_of_stroke.w_mps, units::RadiansToDegrees(r.end_of_stroke.q_radps));
-    out << line;
-  }
-  const auto last = [&](const char* name) {
-    const auto* channel = r.history.Find(name);
-    return channel && !channel->values.empty() ? channel->values.back() : 0.0;
-  };
-  out << "      t_s   dxi_m  deta_m dzeta_m  dpsi_deg dtheta_deg dphi_deg\n";
-  const std::size_t n = r.history.t_s.size();
-  const std::size_t stride = n > 10 ? n / 10 : 1;
-  for (std::size_t i = 0; i < n; i += stride) {
-    const auto at = [&](const char* name) { return r.history.Find(name)->values[i]; };
-    std::snprintf(line, sizeof line, "%9.4f %7.3f %7.3f %7.3f %9.3f %10.3f %8.3f\n", r.history.t_s[i], at("dxi_m"),
-                  at("deta_m"), at("dzeta_m"), at("dpsi_deg"), at("dtheta_deg"), at("dphi_deg"));
-    out << line;
-  }
-  std::snprintf(line, sizeof line, "final: dzeta %.3f m, dtheta %.3f deg, dpsi %.3f deg; max |dtheta| %.3f deg, max |q| %.2f deg/s\n",
-                last("dzeta_m"), last("dtheta_deg"), last("dpsi_deg"), units::RadiansToDegrees(r.maxima.max_abs_dtheta_rad),
-                units::RadiansToDegrees(r.maxima.max_abs_q_radps));
-  out << line;
-}
-
-}  // namespace
 
 int RunTrajectory(const RunRequest& request, std::ostream& out, std::ostream& err) {
   const auto loaded = LoadConfigurationOrReport(request.config_file, err);
@@ -117,14 +46,14 @@ int RunTrajectory(const RunRequest& request, std::ostream& out, std::ostream& er
       err << "-o " << request.output_file << ": " << error.what() << '\n';
       return kExitInvalidInput;
     }
-  } else if (!request.output_file.empty() && !WriteCsv(result.history, request.output_file)) {
+  } else if (!request.output_file.empty() && !WriteHistoryCsv(result.history, request.output_file)) {
     err << "-o " << request.output_file << ": cannot write the file\n";
     return kExitInvalidInput;
   }
   if (request.json) {
-    out << ToJson(result).dump(1) << '\n';
+    out << TrajectoryJson(result).dump(1) << '\n';
   } else {
-    PrintSummary(result, out);
+    PrintTrajectorySummary(result, out);
   }
   return result.status == trajectory::TrajectoryStatus::kInternalError ? kExitInternalError : 0;
 }

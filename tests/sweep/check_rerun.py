@@ -1,0 +1,66 @@
+"""`storesep rerun` against a finished study: a run is reproduced bit for bit, its CSV matches the
+stored history, a tampered history value is detected, and bad requests fail with a clear message.
+
+  check_rerun.py STORESEP OUT.h5 SCRATCH_DIR
+"""
+import csv
+import math
+import shutil
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+
+def fail(message):
+    print("FAIL:", message)
+    sys.exit(1)
+
+
+def rerun(storesep, results, *arguments):
+    done = subprocess.run([storesep, "rerun", results, *arguments], capture_output=True, text=True)
+    return done.returncode, done.stdout, done.stderr
+
+
+storesep, results, scratch = sys.argv[1:4]
+with h5py.File(results, "r") as f:
+    n_run = f["runs/status"].shape[0]
+    interval = float(f.attrs["output_interval_s"])
+run = n_run - 3  # a Monte Carlo sample of the last sweep point
+
+code, out, err = rerun(storesep, results, "--run", str(run), "-o", f"{scratch}/rerun.csv")
+if code != 0 or "bit-identical" not in out:
+    fail(f"rerun of run {run} exited {code}:\n{out}\n{err}")
+
+# The CSV holds the full history; on the study's grid it equals the stored rows.
+with open(f"{scratch}/rerun.csv") as handle:
+    rows = list(csv.DictReader(handle))
+with h5py.File(results, "r") as f:
+    valid = int(f["runs/time_valid_length"][run])
+    for name, dataset in f["history"].items():
+        stored = dataset[run, :valid]
+        recomputed = {round(float(r["t_s"]) / interval): float(r[name]) for r in rows}
+        for k, value in enumerate(stored):
+            if not math.isclose(recomputed[k], value, rel_tol=1e-11, abs_tol=1e-12):
+                fail(f"{name}[{k}]: csv {recomputed[k]} vs stored {value}")
+
+# A changed history value is reported with exit status 4.
+tampered = f"{scratch}/tampered.h5"
+shutil.copyfile(results, tampered)
+with h5py.File(tampered, "r+") as f:
+    row = f["history/dzeta_m"][run, :]
+    row[2] = np.nextafter(row[2], np.inf)  # one unit in the last place
+    f["history/dzeta_m"][run, :] = row
+code, out, err = rerun(storesep, tampered, "--run", str(run), "--json")
+if code != 4 or '"bit_identical": false' not in out or '"differing_values": 1' not in out:
+    fail(f"tampered file: exit {code}, expected 4 and one differing value:\n{out[-600:]}\n{err}")
+
+# Bad requests.
+code, out, err = rerun(storesep, results, "--run", str(n_run))
+if code != 2 or "does not exist" not in err:
+    fail(f"run out of range: exit {code}: {err}")
+code, out, err = rerun(storesep, f"{scratch}/rerun.csv", "--run", "0")
+if code != 2 or "rerun.csv" not in err:
+    fail(f"not an HDF5 file: exit {code}: {err}")
+print(f"rerun of run {run}: bit-identical; tampered value detected; bad requests rejected")

@@ -1,0 +1,23 @@
+#pragma once
+// One trajectory's result as the subcommands that produce one (run, rerun) show it: a terminal
+// summary, a JSON document and a CSV time history.
+
+#include <iosfwd>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/trajectory/trajectory_result.hpp"
+
+namespace storesep::cli {
+
+/// Header `t_s,<channel>,...`, one row per output time, 12 significant digits.
+bool WriteHistoryCsv(const trajectory::TimeHistory& history, const std::string& path);
+
+/// Status, metrics, end of stroke, maxima (degrees) and the whole history.
+nlohmann::json TrajectoryJson(const trajectory::TrajectoryResult& result);
+
+/// Status, effort, end of stroke, ten rows of the motion and the final state.
+void PrintTrajectorySummary(const trajectory::TrajectoryResult& result, std::ostream& out);
+
+}  // namespace storesep::cli
