@@ -21,6 +21,7 @@ add_library(storesep_sweep
   sobol.cpp
   stored_run.cpp
   study_runner.cpp
+  study_estimate.cpp
   study_spec.cpp
 )
 add_library(storesep::sweep ALIAS storesep_sweep)

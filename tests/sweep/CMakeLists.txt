@@ -19,6 +19,11 @@ storesep_add_test(NAME sweep_executor_test
   LIBS storesep::sweep
   LABELS end_to_end)
 
+storesep_add_test(NAME sweep_study_estimate_test
+  SOURCES study_estimate_test.cpp free_fall_run.cpp
+  LIBS storesep::sweep
+  LABELS unit)
+
 # The study JSON Schema accepts the bundled study specs and agrees with the C++ reader.
 add_test(NAME sweep_study_schema_python
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/sweep/check_study_schema.py)

@@ -70,11 +70,13 @@ int main(int argc, char** argv) {
   run->add_option("-o,--output", run_request.output_file, "Write the time history (.h5 or .csv)");
   run->add_flag("--json", run_request.json, "Print the summary and history as one JSON object");
 
-  std::string plan_spec;
-  bool plan_json = false;
-  CLI::App* plan = app.add_subcommand("plan", "Expand a study spec into its run table without running it");
-  plan->add_option("spec", plan_spec, "Study spec JSON file")->required();
-  plan->add_flag("--json", plan_json, "Print the plan as one JSON object");
+  storesep::cli::PlanRequest plan_request;
+  bool plan_no_estimate = false;
+  CLI::App* plan = app.add_subcommand("plan", "Expand a study spec into its run table and estimate its duration");
+  plan->add_option("spec", plan_request.spec_file, "Study spec JSON file")->required();
+  plan->add_flag("--json", plan_request.json, "Print the plan as one JSON object");
+  plan->add_option("--threads", plan_request.threads, "Worker threads the estimate assumes (default: all cores)");
+  plan->add_flag("--no-estimate", plan_no_estimate, "Skip the calibration runs behind the duration estimate");
 
   storesep::cli::SweepRequest sweep_request;
   sweep_request.software_version = STORESEP_VERSION;
@@ -99,7 +101,10 @@ int main(int argc, char** argv) {
 
   try {
     if (*validate) return storesep::cli::RunValidate(validate_files, std::cout, std::cerr);
-    if (*plan) return storesep::cli::RunPlan(plan_spec, plan_json, std::cout, std::cerr);
+    if (*plan) {
+      plan_request.estimate = !plan_no_estimate;
+      return storesep::cli::RunPlan(plan_request, std::cout, std::cerr);
+    }
     if (*sweep) return storesep::cli::RunSweep(sweep_request, std::cout, std::cerr, isatty(STDERR_FILENO) != 0);
     if (*run) return storesep::cli::RunTrajectory(run_request, std::cout, std::cerr);
     if (*rerun) return storesep::cli::RerunStudyRun(rerun_request, std::cout, std::cerr);

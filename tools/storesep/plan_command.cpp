@@ -1,11 +1,15 @@
 #include "tools/storesep/plan_command.hpp"
 
+#include <cstdio>
+#include <optional>
 #include <ostream>
 
 #include <nlohmann/json.hpp>
 
 #include "sweep/hashing.hpp"
 #include "sweep/planner.hpp"
+#include "sweep/study_estimate.hpp"
+#include "tools/storesep/sweep_command.hpp"
 
 namespace storesep::cli {
 namespace {
@@ -21,14 +25,21 @@ std::string ValueText(const nlohmann::json& value) {
 
 }  // namespace
 
-int RunPlan(const std::string& spec_file, bool json, std::ostream& out, std::ostream& err) {
+int RunPlan(const PlanRequest& request, std::ostream& out, std::ostream& err) {
+  const std::string& spec_file = request.spec_file;
   const sweep::StudySpecLoad load = sweep::LoadStudySpec(spec_file, spec_file);
   if (!load.spec) {
     for (const auto& error : load.errors) err << error << '\n';
     return kExitInvalidInput;
   }
+  if (request.threads < 0) {
+    err << "--threads " << request.threads << ": must be >= 1\n";
+    return kExitInvalidInput;
+  }
   const sweep::StudyPlan plan = sweep::PlanStudy(*load.spec);
-  if (json) {
+  std::optional<sweep::StudyEstimate> estimate;
+  if (request.estimate) estimate = sweep::EstimateStudyDuration(plan, CliRunFunction(), sweep::BuildAirframeFlow, request.threads);
+  if (request.json) {
     nlohmann::json document;
     document["spec"] = spec_file;
     document["spec_hash"] = sweep::HexOf(plan.spec_hash);
@@ -63,6 +74,13 @@ int RunPlan(const std::string& spec_file, bool json, std::ostream& out, std::ost
       runs.push_back(row);
     }
     document["run_table"] = runs;
+    if (estimate) {
+      document["estimate"] = {{"calibration_runs", estimate->calibration_runs},
+                              {"flow_build_s", estimate->flow_build_s},
+                              {"trajectory_s", estimate->trajectory_s},
+                              {"threads", estimate->threads},
+                              {"study_s", estimate->study_s}};
+    }
     out << document.dump(2) << '\n';
     return 0;
   }
@@ -78,6 +96,16 @@ int RunPlan(const std::string& spec_file, bool json, std::ostream& out, std::ost
   out << plan.runs.size() << " runs (" << plan.invalid_runs << " invalid), " << plan.flows.size()
       << " distinct AirframeFlows to build, " << plan.time_count << " output times every " << plan.output_interval_s
       << " s; Monte Carlo seed " << plan.spec.monte_carlo.seed << ", spec hash " << sweep::HexOf(plan.spec_hash) << '\n';
+  if (estimate && !estimate->calibration_runs.empty()) {
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "estimate: about %.0f s on %d threads (calibrated on %zu runs: AirframeFlow build %.3f s, trajectory %.3f s each)\n",
+                  estimate->study_s, estimate->threads, estimate->calibration_runs.size(), estimate->flow_build_s,
+                  estimate->trajectory_s);
+    out << line;
+  } else if (estimate) {
+    out << "estimate: none (no valid run to calibrate on)\n";
+  }
   return 0;
 }
 

@@ -1,13 +1,21 @@
 #pragma once
-// `storesep plan SPEC [--json]`: expands a study spec into its run table without running
-// anything, and says how many AirframeFlows the study will build.
+// `storesep plan SPEC [--json] [--threads N] [--no-estimate]`: expands a study spec into its run
+// table without running the study, says how many AirframeFlows it will build and, from a short
+// calibration (a couple of its runs executed for real), roughly how long it will take.
 
 #include <iosfwd>
 #include <string>
 
 namespace storesep::cli {
 
+struct PlanRequest {
+  std::string spec_file;
+  bool json = false;
+  int threads = 0;        ///< for the estimate; 0: all cores
+  bool estimate = true;   ///< run the calibration
+};
+
 /// Exit status: 0 if the spec is valid (invalid runs are listed, not fatal), 2 if it is not.
-int RunPlan(const std::string& spec_file, bool json, std::ostream& out, std::ostream& err);
+int RunPlan(const PlanRequest& request, std::ostream& out, std::ostream& err);
 
 }  // namespace storesep::cli
