@@ -45,7 +45,7 @@ void BM_ExecutorFreeFall(benchmark::State& state) {
   const auto work = std::chrono::microseconds(state.range(1));
   static const StudyPlan plan = BenchPlan(2000);
   static const auto flow = BuildAirframeFlow(*MaterializeRun(plan, plan.runs[0]).configuration);
-  const FlowBuilder shared = [](const config::Configuration&) { return flow; };
+  const FlowBuilder shared = [](const config::Configuration&, std::shared_ptr<const flow::WingPylonSolution>) { return flow; };
   const RunFunctionFactory make_run = [work] {
     return RunFunction([work](const config::Configuration& c, const flow::AirframeFlow& f) {
       const auto until = std::chrono::steady_clock::now() + work;

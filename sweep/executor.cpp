@@ -84,6 +84,7 @@ ExecutionSummary ExecuteRuns(const StudyPlan& plan, const std::vector<bool>& don
 
   std::atomic<std::size_t> started{0};
   std::atomic<std::size_t> flows_built{0};
+  WingSolutionCache wing_solutions;
   const auto claim = [&] { return !options.max_runs || started.fetch_add(1) < *options.max_runs; };
   const auto emit = [&](std::uint64_t run_id, trajectory::TrajectoryResult result) {
     queue.push(QueueItem{false, RunOutcome{run_id, std::move(result)}});
@@ -109,7 +110,7 @@ ExecutionSummary ExecuteRuns(const StudyPlan& plan, const std::vector<bool>& don
         ++flows_built;
         try {
           if (!first.configuration) throw std::invalid_argument(first.error);
-          flow = build_flow(*first.configuration);
+          flow = wing_solutions.Build(group.wing_solution_key, *first.configuration, build_flow);
         } catch (const std::invalid_argument& error) {
           build_failure = FailedResult(TrajectoryStatus::kInvalidInput, std::string("AirframeFlow: ") + error.what());
         } catch (const std::exception& error) {
@@ -141,6 +142,7 @@ ExecutionSummary ExecuteRuns(const StudyPlan& plan, const std::vector<bool>& don
   writer.join();
   if (sink_error) std::rethrow_exception(sink_error);
   summary.flows_built = flows_built.load();
+  summary.wing_solutions_built = wing_solutions.SolutionsBuilt();
   return summary;
 }
 

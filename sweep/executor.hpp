@@ -51,6 +51,7 @@ struct ExecutionSummary {
   std::size_t recorded = 0;     ///< outcomes handed to the sink
   std::size_t failed = 0;       ///< of those, IsFailure(status)
   std::size_t flows_built = 0;  ///< successful or not
+  std::size_t wing_solutions_built = 0;  ///< lattices factored and solved (one per airframe and Mach)
 };
 
 /// Runs every run of `plan` with `done[run_id] == false` (invalid runs are recorded without

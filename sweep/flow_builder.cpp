@@ -4,9 +4,31 @@
 
 namespace storesep::sweep {
 
-std::shared_ptr<const flow::AirframeFlow> BuildAirframeFlow(const config::Configuration& configuration) {
-  return std::make_shared<const flow::AirframeFlow>(
-      flow::AirframeFlow::Build(configuration.airframe, trajectory::AirframeFlowOptionsFor(configuration)));
+std::shared_ptr<const flow::AirframeFlow> BuildAirframeFlow(const config::Configuration& configuration,
+                                                            std::shared_ptr<const flow::WingPylonSolution> shared_wing) {
+  return std::make_shared<const flow::AirframeFlow>(flow::AirframeFlow::Build(
+      configuration.airframe, trajectory::AirframeFlowOptionsFor(configuration), std::move(shared_wing)));
 }
+
+WingSolutionCache::Entry& WingSolutionCache::EntryFor(std::uint64_t key) {
+  const std::lock_guard lock(mutex_);
+  auto& entry = entries_[key];
+  if (!entry) entry = std::make_unique<Entry>();
+  return *entry;
+}
+
+std::shared_ptr<const flow::AirframeFlow> WingSolutionCache::Build(std::uint64_t key, const config::Configuration& configuration,
+                                                                   const FlowBuilder& build_flow) {
+  Entry& entry = EntryFor(key);
+  std::shared_ptr<const flow::AirframeFlow> built_here;
+  tbb::collaborative_call_once(entry.once, [&] {
+    built_here = build_flow(configuration, nullptr);
+    entry.solution = built_here->WingPylon().Solution();
+    ++solutions_built_;
+  });
+  return built_here ? built_here : build_flow(configuration, entry.solution);
+}
+
+std::size_t WingSolutionCache::SolutionsBuilt() const { return solutions_built_; }
 
 }  // namespace storesep::sweep

@@ -3,19 +3,56 @@
 // builds; the default builds the engine's AirframeFlow for the run's flight condition.
 //
 // Thread safety: the executor calls a FlowBuilder concurrently for different groups; the default
-// is reentrant.
+// is reentrant. WingSolutionCache is safe to share between threads.
 
+#include <atomic>
+#include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
+#include <mutex>
+
+#include <tbb/collaborative_call_once.h>
 
 #include "engine/config/configuration.hpp"
 #include "engine/flow/airframe_flow.hpp"
 
 namespace storesep::sweep {
 
-using FlowBuilder = std::function<std::shared_ptr<const flow::AirframeFlow>(const config::Configuration&)>;
+/// Builds the AirframeFlow of a configuration, reusing `shared_wing` (the wing-pylon solution of
+/// the same airframe at the same Mach number) when it is not null.
+using FlowBuilder = std::function<std::shared_ptr<const flow::AirframeFlow>(
+    const config::Configuration&, std::shared_ptr<const flow::WingPylonSolution> shared_wing)>;
 
 /// flow::AirframeFlow::Build with trajectory::AirframeFlowOptionsFor(configuration).
-std::shared_ptr<const flow::AirframeFlow> BuildAirframeFlow(const config::Configuration& configuration);
+std::shared_ptr<const flow::AirframeFlow> BuildAirframeFlow(const config::Configuration& configuration,
+                                                            std::shared_ptr<const flow::WingPylonSolution> shared_wing = nullptr);
+
+/// One wing-pylon solution per key (FlowGroup::wing_solution_key: airframe and Mach number), so the
+/// lattice is factored and solved once per Mach number however many alphas and released stores
+/// a study has (the solution superposes any alpha, wing_pylon_solution.hpp). The first group of a
+/// key builds its flow from scratch and publishes the solution; groups of the same key that
+/// arrive meanwhile wait for it (tbb::collaborative_call_once: a waiting TBB worker helps rather
+/// than blocks) instead of solving it again. A build that throws publishes nothing, so the next
+/// group of that key tries again and reports its own error. Solutions are small (the lattice,
+/// strips and two circulation vectors) and kept for the whole study.
+class WingSolutionCache {
+ public:
+  std::shared_ptr<const flow::AirframeFlow> Build(std::uint64_t key, const config::Configuration& configuration,
+                                                  const FlowBuilder& build_flow);
+  /// Flows built without a cached solution (each solved its lattice, or had no wing).
+  std::size_t SolutionsBuilt() const;
+
+ private:
+  struct Entry {
+    tbb::collaborative_once_flag once;
+    std::shared_ptr<const flow::WingPylonSolution> solution;  // null also when the airframe has no wing
+  };
+  Entry& EntryFor(std::uint64_t key);
+
+  std::mutex mutex_;  // guards the map, not the entries (their once flags do)
+  std::map<std::uint64_t, std::unique_ptr<Entry>> entries_;
+  std::atomic<std::size_t> solutions_built_{0};
+};
 
 }  // namespace storesep::sweep

@@ -22,7 +22,7 @@ std::string RunLabel(std::uint64_t run_id) { return "run " + std::to_string(run_
 
 }  // namespace
 
-std::uint64_t CacheKeyOf(const json& document, const config::Configuration& configuration) {
+std::uint64_t WingSolutionKeyOf(const json& document, const config::Configuration& configuration) {
   json airframe = document;
   for (const char* key : {"name", "description", "flight", "release", "trajectory"}) airframe.erase(key);
   if (airframe.contains("store_types") && airframe["store_types"].is_object()) {
@@ -30,9 +30,11 @@ std::uint64_t CacheKeyOf(const json& document, const config::Configuration& conf
       if (type.is_object()) type = json{{"shape", type.value("shape", "")}};
     }
   }
-  std::uint64_t key = HashString(airframe.dump());
-  key = HashDouble(configuration.flight.mach, key);
-  key = HashDouble(configuration.flight.alpha_rad, key);
+  return HashDouble(configuration.flight.mach, HashString(airframe.dump()));
+}
+
+std::uint64_t CacheKeyOf(const json& document, const config::Configuration& configuration) {
+  const std::uint64_t key = HashDouble(configuration.flight.alpha_rad, WingSolutionKeyOf(document, configuration));
   return HashString(configuration.release ? configuration.release->store : std::string(), key);
 }
 
@@ -121,6 +123,7 @@ StudyPlan PlanStudy(const StudySpec& spec) {
       const MaterializedRun materialized = MaterializeRun(plan, run);
       FlowGroup group;
       group.cache_key = run.cache_key;
+      group.wing_solution_key = WingSolutionKeyOf(materialized.document, *materialized.configuration);
       group.mach = materialized.configuration->flight.mach;
       group.alpha_deg = units::RadiansToDegrees(materialized.configuration->flight.alpha_rad);
       group.released_store = materialized.configuration->release ? materialized.configuration->release->store : "";

@@ -40,6 +40,7 @@ struct PlannedRun {
 /// The runs sharing one AirframeFlow.
 struct FlowGroup {
   std::uint64_t cache_key = 0;
+  std::uint64_t wing_solution_key = 0;  ///< groups with equal keys share one wing-pylon solution
   double mach = 0.0;
   double alpha_deg = 0.0;
   std::string released_store;
@@ -78,5 +79,10 @@ MaterializedRun MaterializeRun(const StudyPlan& plan, const PlannedRun& run);
 /// and empennage data of store types, none of which the AirframeFlow sees), then Mach, alpha and
 /// the released store.
 std::uint64_t CacheKeyOf(const nlohmann::json& document, const config::Configuration& configuration);
+
+/// The part of the cache key the wing-pylon solution depends on: the same airframe part and the
+/// Mach number (not alpha: the solution superposes it; not the released store: every carried
+/// store enters the lattice's boundary condition).
+std::uint64_t WingSolutionKeyOf(const nlohmann::json& document, const config::Configuration& configuration);
 
 }  // namespace storesep::sweep

@@ -34,7 +34,7 @@ StudyEstimate EstimateStudyDuration(const StudyPlan& plan, const RunFunctionFact
     const MaterializedRun materialized = MaterializeRun(plan, run);
     if (!materialized.configuration) continue;
     auto start = std::chrono::steady_clock::now();
-    const auto flow = build_flow(*materialized.configuration);
+    const auto flow = build_flow(*materialized.configuration, nullptr);
     build_total += SecondsSince(start);
     start = std::chrono::steady_clock::now();
     (void)run_function(*materialized.configuration, *flow);

@@ -74,6 +74,7 @@ StudyOutcome RunStudy(const StudyPlan& plan, const std::filesystem::path& output
     if (meter) meter->Finish();
     outcome.executed = summary.recorded;
     outcome.flows_built = summary.flows_built;
+    outcome.wing_solutions_built = summary.wing_solutions_built;
   }
   const auto index = IndexCompletionLog(log_path);
   outcome.failed = CountFailures(log_path, *index);

@@ -36,6 +36,7 @@ struct StudyOutcome {
   std::size_t executed = 0;      ///< outcomes recorded by this call
   std::size_t failed = 0;        ///< failed runs of the whole study (logged ones included)
   std::size_t flows_built = 0;   ///< by this call
+  std::size_t wing_solutions_built = 0;  ///< by this call
   bool complete = false;         ///< the results file was written
 };
 

@@ -37,10 +37,16 @@ json StudyDocument() {
 
 struct CountingBuilder {
   std::shared_ptr<std::atomic<int>> builds = std::make_shared<std::atomic<int>>(0);
+  std::shared_ptr<std::atomic<int>> wing_solves = std::make_shared<std::atomic<int>>(0);
   FlowBuilder Builder() const {
-    return [counter = builds](const config::Configuration& c) {
+    return [counter = builds, solves = wing_solves](const config::Configuration& c,
+                                                    std::shared_ptr<const flow::WingPylonSolution> shared_wing) {
       ++*counter;
-      return BuildAirframeFlow(c);
+      if (!shared_wing) ++*solves;
+      auto flow = BuildAirframeFlow(c, shared_wing);
+      // The shared solution is used as is, never re-solved.
+      if (shared_wing && flow->WingPylon().Solution() != shared_wing) throw std::logic_error("shared solution not used");
+      return flow;
     };
   }
 };
@@ -67,11 +73,15 @@ TEST(Executor, BuildsEachAirframeFlowOnceAndGivesTheSameFileOnOneAndTwoThreads) 
   EXPECT_EQ(outcome.failed, 0u);
   EXPECT_EQ(*two_threads.builds, 4);
   EXPECT_EQ(outcome.flows_built, 4u);
+  // One wing-pylon lattice per Mach number serves both alphas.
+  EXPECT_EQ(*two_threads.wing_solves, 2);
+  EXPECT_EQ(outcome.wing_solutions_built, 2u);
   EXPECT_FALSE(std::filesystem::exists(LogPathOf(folder / "two.h5")));
 
   CountingBuilder one_thread;
   RunStudy(plan, folder / "one.h5", Options(1, one_thread.Builder()));
   EXPECT_EQ(*one_thread.builds, 4);
+  EXPECT_EQ(*one_thread.wing_solves, 2);
   const auto a = ReadAllDatasets(folder / "one.h5");
   const auto b = ReadAllDatasets(folder / "two.h5");
   ASSERT_GT(a.size(), 30u);

@@ -44,9 +44,9 @@ TEST(StudyEstimate, CalibratesOnTheFirstAndLastFlowGroupsAndScalesToTheValidRuns
       return FreeFallTrajectory(c, f);
     });
   };
-  const FlowBuilder build_flow = [](const config::Configuration& c) {
+  const FlowBuilder build_flow = [](const config::Configuration& c, std::shared_ptr<const flow::WingPylonSolution> wing) {
     std::this_thread::sleep_for(20ms);
-    return BuildAirframeFlow(c);
+    return BuildAirframeFlow(c, wing);
   };
   const StudyEstimate estimate = EstimateStudyDuration(plan, make_run, build_flow, 2);
 

@@ -54,7 +54,7 @@ int RunSweep(const SweepRequest& request, std::ostream& out, std::ostream& err, 
   }
   out << request.output << ": " << outcome.runs << " runs (" << outcome.resumed << " resumed from the log, "
       << outcome.executed << " recorded now), " << outcome.failed << " failed, " << outcome.flows_built
-      << " AirframeFlows built\n";
+      << " AirframeFlows built (" << outcome.wing_solutions_built << " wing-pylon lattices solved)\n";
   return outcome.failed > 0 ? kExitRunsFailed : kExitOk;
 }
 
