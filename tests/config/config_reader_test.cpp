@@ -123,8 +123,9 @@ TEST(ConfigErrors, MachMustBeSubsonic) {
 
 TEST(ConfigErrors, StoreOverlappingPylon) {
   // Raised 0.293 ft: its top (zeta 1.6 - 0.625 ft) is then above the pylon tip at zeta 1.268 ft.
+  // The overlap is the smaller way out: sideways by the NACA 0008 pylon's half thickness, 0.04 x 6 ft.
   EXPECT_THAT(ErrorsOf(SingleStoreWith("/stores/0/nose/zeta", 1.6)),
-              ElementsAre("x.json: /stores/0: overlaps pylon \"P1\" (/pylons/0) at carriage by 0.293 ft"));
+              ElementsAre("x.json: /stores/0: overlaps pylon \"P1\" (/pylons/0) at carriage by 0.24 ft"));
 }
 
 TEST(ConfigErrors, StoresOverlappingEachOther) {

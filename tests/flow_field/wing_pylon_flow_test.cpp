@@ -85,12 +85,9 @@ TEST(WingPylonFlow, Report711UpwashAndSidewashAlongTheAttachedStore) {
 
   // Report 7.1.1: the upwash is positive everywhere, a few degrees on average (about 3.5 deg on
   // the report's model), and the sidewash is outboard (-eta under the left wing) everywhere.
-  // On our configuration that holds strictly without the pylon. With it, the displacement flow of
-  // the 10 % thick pylon's blunt leading edge, 0.19 m above the store axis, pushes the flow down
-  // just aft of that edge (a dip to about -0.4 deg over a few per cent of the store length), so
-  // there we ask for positive upwash over all but 15 % of the length and a positive mean.
+  // (The report gives no pylon thickness; configs/README.md explains how this bounds it.)
   EXPECT_GT(without.upwash_deg.minCoeff(), 0.0);
-  EXPECT_GT((with.upwash_deg > 0.0).cast<double>().mean(), 0.85);
+  EXPECT_GT(with.upwash_deg.minCoeff(), 0.0);
   for (const Angles* a : {&with, &without}) {
     EXPECT_GT(a->upwash_deg.mean(), 1.0);
     EXPECT_LT(a->upwash_deg.mean(), 8.0);
