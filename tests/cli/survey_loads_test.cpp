@@ -76,7 +76,7 @@ double Spread(const nlohmann::json& cases, const char* key) {
 // (The report's third remark, a nearly zero net normal force at carriage (7.1.1), is a property
 // of its model's geometry: it needs the upwash at the store base to vanish. On our reference
 // configuration the base sees 3.6 deg of upwash and the pylon tip a strong pressure gradient, so
-// C_N = 0.23 there; the buoyancy part of it is checked independently below.)
+// C_N = 0.21 there; the buoyancy part of it is checked independently below.)
 TEST(SurveyLoads, Report712ForcesUnderThePylonChangeLittleWithDropAndAlpha) {
   const auto alone = SurveyCases("store_alone.json", 0.25, "0:6:12", "0");
   const double alone_cn_6deg = alone[1]["total"]["CN"].get<double>();
