@@ -1,6 +1,9 @@
-// Sweep executor throughput with the free-fall stand-in trajectory (parallel overhead on 1 and 2
-// threads), optionally with a synthetic per-run cost, and the time to build one AirframeFlow.
+// Sweep executor throughput: with the free-fall stand-in trajectory (parallel overhead on 1 and 2
+// threads, optionally with a synthetic per-run cost), with the real trajectory of the finned
+// reference store in a Monte Carlo study (runs per second and the 2-thread speed-up), and the
+// time to build one AirframeFlow.
 //   build/bench/sweep_bench --benchmark_filter=Executor
+//   build/bench/sweep_bench --benchmark_filter=FinnedMonteCarlo
 
 #include <chrono>
 #include <filesystem>
@@ -9,6 +12,7 @@
 #include <benchmark/benchmark.h>
 
 #include "engine/config/config_reader.hpp"
+#include "engine/trajectory/simulate.hpp"
 #include "sweep/executor.hpp"
 #include "tests/sweep/free_fall_run.hpp"
 #include "sweep/planner.hpp"
@@ -64,6 +68,34 @@ void BM_ExecutorFreeFall(benchmark::State& state) {
                          benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ExecutorFreeFall)->Args({1, 0})->Args({2, 0})->Args({1, 500})->Args({2, 500})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Arguments: threads. 16 Monte Carlo samples (ejection velocity, CG) of the finned reference
+// store, 0.3 s each, on one shared AirframeFlow: the trajectory cost, not the flow build.
+void BM_FinnedMonteCarlo(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  static const StudyPlan plan = [] {
+    StudyPlan p = BenchPlan(16);
+    p.spec.base_document["trajectory"]["end_time_s"] = 0.3;
+    return p;
+  }();
+  static const auto flow = BuildAirframeFlow(*MaterializeRun(plan, plan.runs[0]).configuration);
+  const FlowBuilder shared = [](const config::Configuration&, std::shared_ptr<const flow::WingPylonSolution>) { return flow; };
+  const RunFunctionFactory make_run = [] {
+    auto workspace = std::make_shared<trajectory::TrajectoryWorkspace>();
+    return RunFunction([workspace](const config::Configuration& c, const flow::AirframeFlow& f) {
+      return trajectory::SimulateTrajectory(f, trajectory::MakeStoreCase(c), *workspace);
+    });
+  };
+  NullSink sink;
+  ExecutorOptions options;
+  options.threads = threads;
+  for (auto _ : state) ExecuteRuns(plan, {}, make_run, shared, sink, options);
+  benchmark::DoNotOptimize(sink.checksum_);
+  state.counters["runs_per_s"] =
+      benchmark::Counter(static_cast<double>(plan.runs.size()) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_FinnedMonteCarlo)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 void BM_AirframeFlowBuild(benchmark::State& state) {
   const auto loaded = config::LoadConfiguration(kSource / "configs/single_sc_finned.json");

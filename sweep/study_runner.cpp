@@ -12,12 +12,20 @@ namespace storesep::sweep {
 namespace {
 
 // Feeds the completion log; flushing when the queue runs dry keeps kill -9 losses to the
-// outcomes still in the queue.
+// outcomes still in the queue. Only the channels the results file stores are logged: a trajectory
+// records some thirty, a study usually keeps a handful, and at a 1 ms output interval the rest
+// would be most of the log.
 class LogSink : public RunSink {
  public:
-  explicit LogSink(CompletionLog& log) : log_(log) {}
+  LogSink(CompletionLog& log, const std::vector<std::string>& channels) : log_(log), channels_(channels) {}
   void Accept(const RunOutcome& outcome) override {
-    log_.Append(outcome);
+    RunOutcome kept = outcome;
+    std::vector<trajectory::Channel> stored;
+    for (const std::string& name : channels_) {
+      if (const trajectory::Channel* channel = outcome.result.history.Find(name)) stored.push_back(*channel);
+    }
+    kept.result.history.channels = std::move(stored);
+    log_.Append(kept);
     if (++since_flush_ >= 64) Flush(false);
   }
   void Flush(bool final) override {
@@ -27,6 +35,7 @@ class LogSink : public RunSink {
 
  private:
   CompletionLog& log_;
+  const std::vector<std::string>& channels_;
   std::size_t since_flush_ = 0;
 };
 
@@ -65,7 +74,7 @@ StudyOutcome RunStudy(const StudyPlan& plan, const std::filesystem::path& output
     outcome.resumed = log.Existing().logged;
     std::optional<ProgressMeter> meter;
     if (options.progress) meter.emplace(*options.progress, options.progress_terminal, plan.runs.size(), outcome.resumed);
-    LogSink sink(log);
+    LogSink sink(log, plan.spec.outputs.channels);
     ExecutorOptions executor;
     executor.threads = options.threads;
     executor.max_runs = options.max_runs;
