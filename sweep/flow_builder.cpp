@@ -24,7 +24,7 @@ std::shared_ptr<const flow::AirframeFlow> WingSolutionCache::Build(std::uint64_t
   tbb::collaborative_call_once(entry.once, [&] {
     built_here = build_flow(configuration, nullptr);
     entry.solution = built_here->WingPylon().Solution();
-    ++solutions_built_;
+    if (entry.solution) ++solutions_built_;
   });
   return built_here ? built_here : build_flow(configuration, entry.solution);
 }

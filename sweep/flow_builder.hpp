@@ -40,7 +40,7 @@ class WingSolutionCache {
  public:
   std::shared_ptr<const flow::AirframeFlow> Build(std::uint64_t key, const config::Configuration& configuration,
                                                   const FlowBuilder& build_flow);
-  /// Flows built without a cached solution (each solved its lattice, or had no wing).
+  /// Wing-pylon lattices solved (flows without a wing, or with it ignored, solve none).
   std::size_t SolutionsBuilt() const;
 
  private:
