@@ -1,5 +1,6 @@
 # Test suite: CTest over GoogleTest, labelled unit / verification / regression / end_to_end.
 add_subdirectory(geometry)
+add_subdirectory(clearance)
 add_subdirectory(config)
 add_subdirectory(cli)
 add_subdirectory(flow)

@@ -1,0 +1,151 @@
+#include "engine/clearance/clearance_tracker.hpp"
+
+#include <algorithm>
+#include <cstdint>
+
+#include <boost/math/tools/minima.hpp>
+
+namespace storesep::clearance {
+namespace {
+
+constexpr int kTimeBrentBits = 30;
+constexpr std::uintmax_t kTimeBrentIterations = 60;
+constexpr int kContactBisections = 50;
+
+}  // namespace
+
+ClearanceTracker::ClearanceTracker(const AirframeClearanceModel& model, const ClearanceOptions& options,
+                                   const Vec3& p_AO_carriage_A, const Vec3& ejector_direction_A)
+    : model_(model),
+      options_(options),
+      p_AO_carriage_A_(p_AO_carriage_A),
+      ejector_direction_A_(ejector_direction_A.normalized()),
+      minima_(model.Components().size()),
+      last_(model.Components().size()) {}
+
+bool ClearanceTracker::Counts(std::size_t component, double t_s, const StorePose& pose) const {
+  const auto& carrying = model_.CarryingComponents();
+  if (std::find(carrying.begin(), carrying.end(), component) == carrying.end()) return true;
+  switch (options_.stroke_exclusion.rule) {
+    case StrokeExclusion::Rule::kNone: return true;
+    case StrokeExclusion::Rule::kUntilEndOfStroke: return t_s >= stroke_end_s_;
+    case StrokeExclusion::Rule::kTravel:
+      return (pose.p_AO_A - p_AO_carriage_A_).dot(ejector_direction_A_) >= options_.stroke_exclusion.travel_m;
+  }
+  return true;
+}
+
+StoreSurfaceDistance ClearanceTracker::Distance(std::size_t component, const StorePose& pose) const {
+  ++evaluations_;
+  return model_.Store().DistanceTo(*model_.Components()[component].surface, pose);
+}
+
+void ClearanceTracker::Offer(std::size_t component, double t_s, const StoreSurfaceDistance& d) {
+  ComponentMinimum& m = minima_[component];
+  m.evaluated = true;
+  if (d.signed_distance_m < m.distance_m) m = {true, d.signed_distance_m, t_s, d.p_A_on_store, d.p_A_on_surface};
+}
+
+std::optional<Contact> ClearanceTracker::Start(double t_s, const StorePose& pose) {
+  std::optional<Contact> contact;
+  for (std::size_t c = 0; c < minima_.size(); ++c) {
+    last_[c].valid = false;
+    if (!Counts(c, t_s, pose)) continue;
+    const StoreSurfaceDistance d = Distance(c, pose);
+    Offer(c, t_s, d);
+    last_[c] = {true, t_s, d.signed_distance_m, d.rate_mps};
+    if (d.signed_distance_m <= options_.contact_margin_m && !contact) contact = Contact{c, t_s, d.p_A_on_store};
+  }
+  return contact;
+}
+
+std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const PoseAt& pose_at) {
+  const StorePose pose1 = pose_at(t1_s);
+  std::optional<Contact> earliest;
+  const auto& components = model_.Components();
+  for (std::size_t c = 0; c < components.size(); ++c) {
+    LastEvaluation previous = last_[c];
+    last_[c].valid = false;
+    if (!Counts(c, t1_s, pose1)) continue;
+    // A component that was not closing at the step's start, cannot come closer than its recorded
+    // minimum and cannot reach the contact margin needs no exact distance this step.
+    const bool same_start = previous.valid && previous.t_s == t0_s;
+    const bool closing = same_start && previous.rate_mps < 0.0;
+    const double bound = model_.Store().LowerBound(components[c].surface->Bounds(), pose1);
+    if (!closing && bound > std::max(minima_[c].distance_m, options_.contact_margin_m)) continue;
+
+    const StoreSurfaceDistance d1 = Distance(c, pose1);
+    double t_low = t1_s, d_low = d1.signed_distance_m;
+    Offer(c, t1_s, d1);
+    if (!same_start && Counts(c, t0_s, pose_at(t0_s))) {
+      // Skipped at the step's start: its rate there tells whether the minimum may be inside.
+      const StoreSurfaceDistance d0 = Distance(c, pose_at(t0_s));
+      previous = {true, t0_s, d0.signed_distance_m, d0.rate_mps};
+    }
+    if (previous.valid && previous.rate_mps < 0.0 && d1.rate_mps > 0.0) {
+      // The distance turned from closing to opening inside the step: its minimum is interior.
+      std::uintmax_t iterations = kTimeBrentIterations;
+      const auto [t_min, d_min] = boost::math::tools::brent_find_minima(
+          [&](double t) { return Distance(c, pose_at(t)).signed_distance_m; }, t0_s, t1_s, kTimeBrentBits, iterations);
+      if (d_min < d_low) {
+        Offer(c, t_min, Distance(c, pose_at(t_min)));
+        t_low = t_min;
+        d_low = d_min;
+      }
+    }
+    last_[c] = {true, t1_s, d1.signed_distance_m, d1.rate_mps};
+    if (d_low <= options_.contact_margin_m) {
+      const std::optional<Contact> contact = LocateContact(c, t0_s, t_low, pose_at);
+      if (contact && (!earliest || contact->t_s < earliest->t_s)) earliest = contact;
+    }
+  }
+  return earliest;
+}
+
+std::optional<Contact> ClearanceTracker::LocateContact(std::size_t component, double t0_s, double t_hit_s,
+                                                       const PoseAt& pose_at) const {
+  const double margin = options_.contact_margin_m;
+  const StorePose pose0 = pose_at(t0_s);
+  // If the component only started to count inside the step, or already touched at its start, the
+  // contact is at the start.
+  if (!Counts(component, t0_s, pose0) || Distance(component, pose0).signed_distance_m <= margin) {
+    const double t = Counts(component, t0_s, pose0) ? t0_s : t_hit_s;
+    return Contact{component, t, Distance(component, pose_at(t)).p_A_on_store};
+  }
+  double lo = t0_s, hi = t_hit_s;
+  for (int i = 0; i < kContactBisections && hi - lo > 1e-14; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (Distance(component, pose_at(mid)).signed_distance_m > margin ? lo : hi) = mid;
+  }
+  return Contact{component, hi, Distance(component, pose_at(hi)).p_A_on_store};
+}
+
+ClearanceSample ClearanceTracker::Sample(double t_s, const StorePose& pose) const {
+  const auto& components = model_.Components();
+  std::vector<std::pair<double, std::size_t>> order;
+  for (std::size_t c = 0; c < components.size(); ++c) {
+    if (Counts(c, t_s, pose)) order.push_back({model_.Store().LowerBound(components[c].surface->Bounds(), pose), c});
+  }
+  std::sort(order.begin(), order.end());
+  ClearanceSample sample;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& [bound, c] : order) {
+    if (bound >= best) break;
+    const double d = Distance(c, pose).signed_distance_m;
+    if (d < best) {
+      best = d;
+      sample = {d, static_cast<int>(c)};
+    }
+  }
+  return sample;
+}
+
+int ClearanceTracker::OverallMinimum() const {
+  int best = -1;
+  for (std::size_t c = 0; c < minima_.size(); ++c) {
+    if (minima_[c].evaluated && (best < 0 || minima_[c].distance_m < minima_[best].distance_m)) best = static_cast<int>(c);
+  }
+  return best;
+}
+
+}  // namespace storesep::clearance

@@ -1,0 +1,90 @@
+#pragma once
+// Clearance over a trajectory (aircraft frame A, SI units): the minimum distance from the released
+// store to each component, evaluated at every integrator step and refined to the true minimum
+// inside a step on the integrator's dense output (Brent's method) whenever the distance's rate
+// changes sign there; contact (distance reaching the contact margin) located by bisection; the
+// components the store hangs on excluded during the ejector stroke.
+//
+// Thread safety: one tracker per trajectory; it reads the shared AirframeClearanceModel only.
+
+#include <functional>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "engine/clearance/airframe_clearance_model.hpp"
+#include "engine/clearance/clearance_options.hpp"
+#include "engine/clearance/separation_criteria.hpp"
+
+namespace storesep::clearance {
+
+struct ComponentMinimum {
+  bool evaluated = false;  ///< false while always excluded (or never within reach of a new minimum)
+  double distance_m = std::numeric_limits<double>::infinity();
+  double t_s = 0.0;
+  Vec3 p_A_on_store = Vec3::Zero();
+  Vec3 p_A_on_component = Vec3::Zero();
+};
+
+struct Contact {
+  std::size_t component;
+  double t_s;
+  Vec3 p_A_on_store;
+};
+
+/// Nearest component at one time (for the time history).
+struct ClearanceSample {
+  double miss_distance_m = std::numeric_limits<double>::quiet_NaN();
+  int nearest_component = -1;  ///< index into the model's components, -1 if none counts
+};
+
+class ClearanceTracker {
+ public:
+  using PoseAt = std::function<StorePose(double t_s)>;
+
+  /// `p_AO_carriage_A` and `ejector_direction_A` measure travel for StrokeExclusion::kTravel.
+  ClearanceTracker(const AirframeClearanceModel& model, const ClearanceOptions& options, const Vec3& p_AO_carriage_A,
+                   const Vec3& ejector_direction_A);
+
+  /// For kUntilEndOfStroke: the carrying components count from t_s on. Call with 0 when there are
+  /// no ejectors.
+  void SetStrokeEnded(double t_s) { stroke_end_s_ = t_s; }
+
+  /// First evaluation, at the start of the trajectory. Returns the contact if already in contact.
+  std::optional<Contact> Start(double t_s, const StorePose& pose);
+  /// After each accepted integrator step [t0_s, t1_s]; `pose_at` must be valid on it (the dense
+  /// output). Returns the earliest contact inside the step, if any.
+  std::optional<Contact> Step(double t0_s, double t1_s, const PoseAt& pose_at);
+  /// The nearest counting component at t_s (output times).
+  ClearanceSample Sample(double t_s, const StorePose& pose) const;
+
+  const std::vector<ComponentMinimum>& Minima() const { return minima_; }
+  /// Index of the component with the smallest minimum, or -1 if none was evaluated.
+  int OverallMinimum() const;
+  const AirframeClearanceModel& Model() const { return model_; }
+  /// Evaluations of the store-to-component distance so far (for benchmarks and summaries).
+  long DistanceEvaluations() const { return evaluations_; }
+
+ private:
+  struct LastEvaluation {
+    bool valid = false;
+    double t_s = 0.0;
+    double distance_m = 0.0;
+    double rate_mps = 0.0;
+  };
+  bool Counts(std::size_t component, double t_s, const StorePose& pose) const;
+  StoreSurfaceDistance Distance(std::size_t component, const StorePose& pose) const;
+  void Offer(std::size_t component, double t_s, const StoreSurfaceDistance& d);
+  std::optional<Contact> LocateContact(std::size_t component, double t0_s, double t_hit_s, const PoseAt& pose_at) const;
+
+  const AirframeClearanceModel& model_;
+  ClearanceOptions options_;
+  Vec3 p_AO_carriage_A_;
+  Vec3 ejector_direction_A_;
+  double stroke_end_s_ = std::numeric_limits<double>::infinity();
+  std::vector<ComponentMinimum> minima_;
+  std::vector<LastEvaluation> last_;
+  mutable long evaluations_ = 0;
+};
+
+}  // namespace storesep::clearance

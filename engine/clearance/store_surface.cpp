@@ -1,0 +1,229 @@
+#include "engine/clearance/store_surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+
+#include <boost/math/tools/minima.hpp>
+
+#include "engine/clearance/body_of_revolution_surface.hpp"
+
+namespace storesep::clearance {
+namespace {
+
+// Station polyline of the store: coarse, it only brackets the axial minimisation.
+constexpr double kStationChordTolerance_m = 2e-3;
+constexpr int kStationsAlongLength = 24;
+constexpr int kBoundingSpheres = 8;
+// Brent bits: the distance is quadratic about its minimum, so a station found to 2^-22 of the
+// bracket gives the distance to rounding.
+constexpr int kBrentBits = 22;
+constexpr std::uintmax_t kBrentIterations = 40;
+
+Vec3 PerpendicularPart(const Vec3& v, const Vec3& axis) { return v - v.dot(axis) * axis; }
+
+}  // namespace
+
+StoreSurface::StoreSurface(const geometry::BodyProfileSpec& profile, double moment_center_aft_of_nose_m,
+                           const std::optional<geometry::EmpennageDescription>& fins, double fin_thickness_m)
+    : meridian_(profile, kStationChordTolerance_m, 0.0), nose_x_B_(moment_center_aft_of_nose_m) {
+  const double length = meridian_.Length();
+  // Re-build with a spacing bound now that the length is known.
+  meridian_ = Meridian(profile, kStationChordTolerance_m, length / kStationsAlongLength);
+  if (fins) {
+    const int count = fins->layout == geometry::EmpennageLayout::kCruciform ? 4 : 2;
+    const double step = 2.0 * std::numbers::pi / count;
+    for (int k = 0; k < count; ++k) {
+      const double phi = fins->roll_rad + k * step;
+      FinPlate plate;
+      plate.root_chord_m = fins->planform.root_chord_m;
+      plate.tip_chord_m = fins->planform.tip_chord_m;
+      plate.root_leading_edge_s_m = fins->station_aft_of_nose_m - 0.25 * plate.root_chord_m;
+      plate.leading_edge_tan_sweep = std::tan(fins->planform.leading_edge_sweep_rad);
+      plate.root_radius_m = fins->body_radius_m;
+      plate.tip_radius_m = fins->semispan_m;
+      plate.span_direction_B = Vec3(0.0, std::cos(phi), std::sin(phi));
+      plate.half_thickness_m = 0.5 * fin_thickness_m;
+      fins_.push_back(plate);
+    }
+  }
+  // Bounding spheres over equal axial slices: each covers the body slice and any fin part in it.
+  for (int k = 0; k < kBoundingSpheres; ++k) {
+    const double s0 = length * k / kBoundingSpheres, s1 = length * (k + 1) / kBoundingSpheres;
+    double r_max = 0.0;
+    const auto& st = meridian_.Stations();
+    const auto& sr = meridian_.StationRadii();
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      if (st[i] >= s0 - 1e-12 && st[i] <= s1 + 1e-12) r_max = std::max(r_max, sr[i]);
+    }
+    r_max = std::max({r_max, meridian_.Radius(s0), meridian_.Radius(s1)});
+    spheres_.push_back({BodyPoint_B(0.5 * (s0 + s1), 0.0, Vec3::UnitY()), std::hypot(0.5 * (s1 - s0), r_max)});
+  }
+  for (const FinPlate& fin : fins_) {
+    // The sphere through the plate's corners about their centroid, grown by the half thickness.
+    const Vec3 corners[] = {FinPoint_B(fin, 0, 0), FinPoint_B(fin, 1, 0), FinPoint_B(fin, 0, 1), FinPoint_B(fin, 1, 1)};
+    Vec3 center = Vec3::Zero();
+    for (const Vec3& c : corners) center += 0.25 * c;
+    double radius = 0.0;
+    for (const Vec3& c : corners) radius = std::max(radius, (c - center).norm());
+    fin_spheres_.push_back({center, radius + fin.half_thickness_m});
+  }
+}
+
+Vec3 StoreSurface::BodyPoint_B(double s_m, double r_m, const Vec3& radial_B) const {
+  return Vec3(nose_x_B_ - s_m, 0.0, 0.0) + r_m * radial_B;
+}
+
+Vec3 StoreSurface::FinPoint_B(const FinPlate& fin, double u, double v) const {
+  const double radius = fin.root_radius_m + v * (fin.tip_radius_m - fin.root_radius_m);
+  const double chord = fin.root_chord_m + v * (fin.tip_chord_m - fin.root_chord_m);
+  const double leading_edge = fin.root_leading_edge_s_m + (radius - fin.root_radius_m) * fin.leading_edge_tan_sweep;
+  return BodyPoint_B(leading_edge + u * chord, radius, fin.span_direction_B);
+}
+
+StoreSurface::Candidate StoreSurface::RingDistance(const ClearanceSurface& surface, const StorePose& pose,
+                                                   double s_m) const {
+  const Vec3 aft_A = -pose.R_AB.col(0);
+  const Vec3 center_A = pose.p_AO_A + pose.R_AB * BodyPoint_B(s_m, 0.0, Vec3::UnitY());
+  const double r = meridian_.Radius(s_m);
+  const SurfacePoint from_center = surface.Closest(center_A);
+  if (r <= 0.0) return {from_center.signed_distance_m, center_A, from_center.p_A};
+  // The ring point facing the surface's nearest point is the ring's nearest point for a plane, a
+  // sphere or a parallel cylinder; re-aiming at the nearest point of that ring point converges
+  // for any smooth surface.
+  Candidate best{std::numeric_limits<double>::infinity(), center_A, from_center.p_A};
+  Vec3 aim_A = from_center.p_A;
+  for (int iteration = 0; iteration < 3; ++iteration) {
+    const Vec3 toward_A = PerpendicularPart(aim_A - center_A, aft_A);
+    const double length = toward_A.norm();
+    const Vec3 radial_A = length > 1e-300 ? Vec3(toward_A / length) : AnyNormalTo(aft_A);
+    const Vec3 ring_A = center_A + r * radial_A;
+    const SurfacePoint hit = surface.Closest(ring_A);
+    if (hit.signed_distance_m < best.distance) {
+      const double turn = iteration == 0 ? 1.0 : (ring_A - best.p_A_store).norm() / r;
+      best = {hit.signed_distance_m, ring_A, hit.p_A};
+      if (turn < 1e-7) break;
+    } else {
+      break;
+    }
+    aim_A = hit.p_A;
+  }
+  // A ring center inside the surface's solid means the store is deep inside it.
+  if (from_center.signed_distance_m < 0.0) best.distance = std::min(best.distance, from_center.signed_distance_m - r);
+  return best;
+}
+
+StoreSurface::Candidate StoreSurface::FinDistance(const ClearanceSurface& surface, const StorePose& pose,
+                                                  const FinPlate& fin, double u, double v) const {
+  const Vec3 mid_A = pose.p_AO_A + pose.R_AB * FinPoint_B(fin, u, v);
+  const SurfacePoint hit = surface.Closest(mid_A);
+  const Vec3 offset = hit.p_A - mid_A;
+  const double length = offset.norm();
+  const Vec3 toward = length > 1e-300 ? Vec3(offset / length) : Vec3::Zero();
+  // Outside the surface, the plate's face point toward it; inside, the face point away from it.
+  const double sign = hit.signed_distance_m >= 0.0 ? 1.0 : -1.0;
+  return {hit.signed_distance_m - fin.half_thickness_m, mid_A + sign * fin.half_thickness_m * toward, hit.p_A};
+}
+
+StoreSurfaceDistance StoreSurface::DistanceTo(const ClearanceSurface& surface, const StorePose& pose) const {
+  const auto& stations = meridian_.Stations();
+  const std::size_t n = stations.size();
+  const Vec3 aft_A = -pose.R_AB.col(0);
+
+  // Cheap bound first: a ring's distance is at least its center's distance minus its radius, so
+  // rings are evaluated in order of that bound until it exceeds the best found.
+  std::vector<std::pair<double, std::size_t>> order(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 center_A = pose.p_AO_A + stations[i] * aft_A + nose_x_B_ * pose.R_AB.col(0);
+    order[i] = {surface.Closest(center_A).signed_distance_m - meridian_.StationRadii()[i], i};
+  }
+  std::sort(order.begin(), order.end());
+  Candidate best{std::numeric_limits<double>::infinity(), Vec3::Zero(), Vec3::Zero()};
+  std::size_t best_station = 0;
+  for (const auto& [bound, i] : order) {
+    if (bound >= best.distance) break;
+    const Candidate c = RingDistance(surface, pose, stations[i]);
+    if (c.distance < best.distance) {
+      best = c;
+      best_station = i;
+    }
+  }
+  // Refine between the neighbouring stations.
+  {
+    const double lo = stations[best_station > 0 ? best_station - 1 : 0];
+    const double hi = stations[std::min(best_station + 1, n - 1)];
+    if (hi > lo) {
+      std::uintmax_t iterations = kBrentIterations;
+      const auto [s, d] = boost::math::tools::brent_find_minima(
+          [&](double s_m) { return RingDistance(surface, pose, s_m).distance; }, lo, hi, kBrentBits, iterations);
+      if (d < best.distance) best = RingDistance(surface, pose, s);
+    }
+  }
+
+  // Fins: corners, edge midpoints and center of each plate whose bounding sphere could beat the
+  // body, then a coordinate-wise refinement of the best plate.
+  const FinPlate* best_fin = nullptr;
+  double best_u = 0.0, best_v = 0.0;
+  for (std::size_t k = 0; k < fins_.size(); ++k) {
+    const Vec3 sphere_center_A = pose.p_AO_A + pose.R_AB * fin_spheres_[k].center_B;
+    const double bound = surface.Closest(sphere_center_A).signed_distance_m - fin_spheres_[k].radius_m;
+    if (bound >= best.distance) continue;
+    for (double u : {0.0, 0.5, 1.0}) {
+      for (double v : {0.0, 0.5, 1.0}) {
+        const Candidate c = FinDistance(surface, pose, fins_[k], u, v);
+        if (c.distance < best.distance) {
+          best = c;
+          best_fin = &fins_[k];
+          best_u = u;
+          best_v = v;
+        }
+      }
+    }
+  }
+  if (best_fin) {
+    for (int sweep = 0; sweep < 3; ++sweep) {
+      for (int coordinate = 0; coordinate < 2; ++coordinate) {
+        double& x = coordinate == 0 ? best_u : best_v;
+        const double lo = std::max(0.0, x - 0.5), hi = std::min(1.0, x + 0.5);
+        std::uintmax_t iterations = kBrentIterations;
+        const auto [x_min, d] = boost::math::tools::brent_find_minima(
+            [&](double trial) {
+              return coordinate == 0 ? FinDistance(surface, pose, *best_fin, trial, best_v).distance
+                                     : FinDistance(surface, pose, *best_fin, best_u, trial).distance;
+            },
+            lo, hi, kBrentBits, iterations);
+        const Candidate c = coordinate == 0 ? FinDistance(surface, pose, *best_fin, x_min, best_v)
+                                            : FinDistance(surface, pose, *best_fin, best_u, x_min);
+        if (c.distance < best.distance) {
+          best = c;
+          x = x_min;
+        }
+      }
+    }
+  }
+
+  StoreSurfaceDistance result{best.distance, best.p_A_store, best.p_A_surface, 0.0};
+  const Vec3 gap_A = best.p_A_store - best.p_A_surface;
+  const double gap = gap_A.norm();
+  if (gap > 1e-300) {
+    const Vec3 r_B = pose.R_AB.transpose() * (best.p_A_store - pose.p_AO_A);
+    const Vec3 v_point_A = pose.v_AO_A + pose.R_AB * pose.w_AB_B.cross(r_B);
+    result.rate_mps = (best.distance >= 0.0 ? 1.0 : -1.0) * gap_A.dot(v_point_A) / gap;
+  }
+  return result;
+}
+
+double StoreSurface::LowerBound(const Aabb& box_A, const StorePose& pose) const {
+  double bound = std::numeric_limits<double>::infinity();
+  for (const auto* spheres : {&spheres_, &fin_spheres_}) {
+    for (const BoundingSphere& sphere : *spheres) {
+      const Vec3 center_A = pose.p_AO_A + pose.R_AB * sphere.center_B;
+      bound = std::min(bound, std::sqrt(box_A.SquaredDistanceTo(center_A)) - sphere.radius_m);
+    }
+  }
+  return bound;
+}
+
+}  // namespace storesep::clearance

@@ -1,0 +1,53 @@
+#pragma once
+// A closed, consistently oriented triangle mesh in the aircraft frame A (SI units) with a
+// bounding-volume hierarchy (axis-aligned boxes) for nearest-point queries, and the sign of the
+// distance from angle-weighted pseudonormals (Baerentzen & Aanaes 2005), so a point inside the
+// solid gets a negative distance. An open mesh (e.g. a plane) signs by the side of its faces.
+//
+// Thread safety: immutable after construction; concurrent queries are safe.
+
+#include <array>
+#include <vector>
+
+#include "engine/clearance/surface_point.hpp"
+
+namespace storesep::clearance {
+
+struct TriangleMesh {
+  std::vector<Vec3> vertices_A;
+  std::vector<std::array<int, 3>> triangles;  ///< counter-clockwise seen from outside
+  /// A closed mesh bounds a solid (signed distances); an open one (a sheet) gives distances >= 0.
+  bool closed = true;
+};
+
+/// Flips every triangle if the mesh's signed volume is negative (for closed meshes built from
+/// sections whose orientation depends on mirroring).
+void OrientOutwards(TriangleMesh& mesh);
+
+class TriangleMeshSurface final : public ClearanceSurface {
+ public:
+  /// Zero-area triangles (from collapsed section ends) are dropped: they add nothing to the surface.
+  explicit TriangleMeshSurface(TriangleMesh mesh);
+
+  SurfacePoint Closest(const Vec3& p_A) const override;
+  const Aabb& Bounds() const override { return nodes_.front().box; }
+  const TriangleMesh& Mesh() const { return mesh_; }
+
+ private:
+  struct Node {
+    Aabb box;
+    int first;  // leaf: first index into order_; inner: left child (right child is first + 1... see .cpp)
+    int count;  // leaf: number of triangles; inner: 0
+    int right;  // inner: right child
+  };
+  int Build(int begin, int end);
+
+  TriangleMesh mesh_;
+  std::vector<int> order_;
+  std::vector<Node> nodes_;
+  std::vector<Vec3> face_normals_;
+  std::vector<std::array<Vec3, 3>> edge_normals_;  // per triangle, edge k from vertex k to k+1
+  std::vector<Vec3> vertex_normals_;
+};
+
+}  // namespace storesep::clearance

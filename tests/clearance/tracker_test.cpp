@@ -1,0 +1,108 @@
+// Clearance over a trajectory: the true minimum of an analytic motion past a plane is found to
+// 1e-6 m whatever the step; contact is located in time; the stroke exclusion holds.
+
+#include <cmath>
+#include <memory>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "engine/clearance/clearance_tracker.hpp"
+#include "engine/clearance/triangle_mesh_surface.hpp"
+#include "tests/clearance/clearance_test_shapes.hpp"
+
+namespace storesep::clearance {
+namespace {
+
+constexpr double kRadius = 0.3;
+
+AirframeClearanceModel PlaneAndSphere(bool plane_carries_store) {
+  std::vector<ClearanceComponent> components;
+  components.push_back({"ground", ComponentKind::kWing, "ground",
+                        std::make_unique<TriangleMeshSurface>(testing::PlaneSheet(0.0, 100.0))});
+  auto store = std::make_unique<StoreSurface>(testing::SphereProfile(kRadius), kRadius, std::nullopt, 0.0);
+  return AirframeClearanceModel(std::move(components), std::move(store),
+                                plane_carries_store ? std::vector<std::size_t>{0} : std::vector<std::size_t>{});
+}
+
+/// Height above the plane H(t) = H0 - W t + A t^2 / 2 (the plane is zeta = 0, up is -zeta), with
+/// a forward drift and a tumble that a sphere's distance must not notice.
+struct Parabola {
+  double H0, W, A;
+  StorePose operator()(double t) const {
+    StorePose pose;
+    pose.p_AO_A = Vec3(2.0 * t, 0.3 * t, -(H0 - W * t + 0.5 * A * t * t));
+    pose.v_AO_A = Vec3(2.0, 0.3, W - A * t);
+    pose.R_AB = Eigen::AngleAxisd(1.7 * t, Vec3(0.2, 1.0, 0.1).normalized()).toRotationMatrix();
+    pose.w_AB_B = 1.7 * Vec3(0.2, 1.0, 0.1).normalized();
+    return pose;
+  }
+};
+
+TEST(ClearanceTracker, FindsTheTrueMinimumBetweenStepsWhateverTheStep) {
+  const AirframeClearanceModel model = PlaneAndSphere(false);
+  const Parabola motion{2.0, 3.0, 4.0};
+  const double t_min = 3.0 / 4.0, d_min = 2.0 - 9.0 / 8.0 - kRadius;
+  for (double step : {0.013, 0.1, 0.37, 0.9, 1.7}) {
+    ClearanceTracker tracker(model, {}, Vec3::Zero(), Vec3::UnitZ());
+    tracker.SetStrokeEnded(0.0);
+    ASSERT_FALSE(tracker.Start(0.0, motion(0.0)));
+    for (double t = 0.0; t < 2.0 - 1e-12; t += step) {
+      ASSERT_FALSE(tracker.Step(t, std::min(t + step, 2.0), motion));
+    }
+    const ComponentMinimum& m = tracker.Minima()[0];
+    EXPECT_NEAR(m.distance_m, d_min, 1e-6) << "step " << step;
+    EXPECT_NEAR(m.t_s, t_min, 1e-4) << "step " << step;
+    EXPECT_NEAR(m.p_A_on_component.x(), 2.0 * t_min, 1e-3);
+    EXPECT_EQ(tracker.OverallMinimum(), 0);
+  }
+}
+
+TEST(ClearanceTracker, LocatesContactWithTheMargin) {
+  const AirframeClearanceModel model = PlaneAndSphere(false);
+  ClearanceOptions options;
+  options.contact_margin_m = 0.05;
+  const Parabola motion{1.0, 2.0, 0.0};  // H = 1 - 2t: distance reaches 0.05 at t = 0.325
+  ClearanceTracker tracker(model, options, Vec3::Zero(), Vec3::UnitZ());
+  tracker.SetStrokeEnded(0.0);
+  ASSERT_FALSE(tracker.Start(0.0, motion(0.0)));
+  std::optional<Contact> contact;
+  for (double t = 0.0; t < 1.0 && !contact; t += 0.1) contact = tracker.Step(t, t + 0.1, motion);
+  ASSERT_TRUE(contact);
+  EXPECT_EQ(contact->component, 0u);
+  EXPECT_NEAR(contact->t_s, 0.325, 1e-9);
+}
+
+TEST(ClearanceTracker, CarryingComponentIsExcludedUntilTheEndOfStroke) {
+  const AirframeClearanceModel model = PlaneAndSphere(true);
+  const Parabola motion{0.2, -1.0, 0.0};  // starts in contact (H - R < 0) and moves away
+  ClearanceTracker tracker(model, {}, Vec3::Zero(), Vec3::UnitZ());
+  EXPECT_FALSE(tracker.Start(0.0, motion(0.0)));
+  EXPECT_FALSE(tracker.Step(0.0, 0.05, motion));
+  EXPECT_FALSE(tracker.Minima()[0].evaluated);
+  EXPECT_EQ(tracker.Sample(0.05, motion(0.05)).nearest_component, -1);
+  tracker.SetStrokeEnded(0.2);
+  EXPECT_FALSE(tracker.Step(0.05, 0.3, motion));
+  ASSERT_TRUE(tracker.Minima()[0].evaluated);
+  EXPECT_NEAR(tracker.Minima()[0].distance_m, 0.2 + 0.3 - kRadius, 1e-9);
+  const ClearanceSample sample = tracker.Sample(0.3, motion(0.3));
+  EXPECT_EQ(sample.nearest_component, 0);
+  EXPECT_NEAR(sample.miss_distance_m, 0.2 + 0.3 - kRadius, 1e-9);
+}
+
+TEST(ClearanceTracker, TravelRuleCountsFromTheGivenTravel) {
+  const AirframeClearanceModel model = PlaneAndSphere(true);
+  ClearanceOptions options;
+  options.stroke_exclusion = {StrokeExclusion::Rule::kTravel, 0.1};
+  const Parabola motion{0.2, -1.0, 0.0};  // moves up (away, -zeta) at 1 m/s
+  // Travel measured upwards here (the "ejector" pushes away from the plane).
+  ClearanceTracker tracker(model, options, motion(0.0).p_AO_A, -Vec3::UnitZ());
+  EXPECT_FALSE(tracker.Start(0.0, motion(0.0)));
+  EXPECT_FALSE(tracker.Step(0.0, 0.09, motion));
+  EXPECT_FALSE(tracker.Minima()[0].evaluated);
+  EXPECT_FALSE(tracker.Step(0.09, 0.11, motion));
+  EXPECT_TRUE(tracker.Minima()[0].evaluated);
+}
+
+}  // namespace
+}  // namespace storesep::clearance
