@@ -16,7 +16,7 @@ namespace storesep::clearance {
 /// Section resolution of the clearance meshes.
 struct LiftingSurfaceMeshing {
   int chordwise_points = 33;          ///< cosine-spaced, leading to trailing edge
-  int spanwise_intervals_per_panel = 32;  ///< wing: at least this many per panel (more at breaks)
+  int spanwise_intervals_per_panel = 20;  ///< wing: at least this many per panel (more at breaks)
   int pylon_depth_intervals = 4;
 };
 

@@ -69,7 +69,10 @@ SeparationVerdict EvaluateSeparationCriteria(const SeparationCriteria& criteria,
         t_worst = s.t_s;
       }
     }
-    record(name, worst <= *limit, Sentence("largest ", worst, " at t = ", t_worst, " s; limit ", *limit));
+    constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
+    record(name, worst <= *limit,
+           Sentence("largest ", worst * kDegreesPerRadian, " deg at t = ", t_worst, " s; limit ", *limit * kDegreesPerRadian,
+                    " deg"));
   };
   attitude("max_abs_pitch", criteria.max_abs_pitch_rad, &CriteriaSample::dtheta_rad);
   attitude("max_abs_yaw", criteria.max_abs_yaw_rad, &CriteriaSample::dpsi_rad);
@@ -81,9 +84,10 @@ SeparationVerdict EvaluateSeparationCriteria(const SeparationCriteria& criteria,
         t_worst = s.t_s;
       }
     }
+    constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
     record("max_abs_pitch_rate", worst <= *criteria.max_abs_pitch_rate_radps,
-           Sentence("largest ", worst, " rad/s at t = ", t_worst, " s; limit ", *criteria.max_abs_pitch_rate_radps,
-                    " rad/s"));
+           Sentence("largest ", worst * kDegreesPerRadian, " deg/s at t = ", t_worst, " s; limit ",
+                    *criteria.max_abs_pitch_rate_radps * kDegreesPerRadian, " deg/s"));
   }
   return verdict;
 }

@@ -57,7 +57,7 @@ struct CriteriaInputs {
 struct CriterionOutcome {
   std::string name;  ///< "no_collision", "min_miss_distance", "vertical_displacement", "max_abs_pitch", "max_abs_yaw", "max_abs_pitch_rate"
   bool passed = true;
-  std::string detail;  ///< the value found against the limit, SI units
+  std::string detail;  ///< the value found against the limit (lengths in m, angles in deg, for people)
 };
 
 struct SeparationVerdict {

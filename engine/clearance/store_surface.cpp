@@ -14,13 +14,17 @@ namespace storesep::clearance {
 namespace {
 
 // Station polyline of the store: coarse, it only brackets the axial minimisation.
-constexpr double kStationChordTolerance_m = 2e-3;
-constexpr int kStationsAlongLength = 24;
+constexpr double kStationChordTolerance_m = 4e-3;
+constexpr int kStationsAlongLength = 16;
 constexpr int kBoundingSpheres = 8;
-// Brent bits: the distance is quadratic about its minimum, so a station found to 2^-22 of the
-// bracket gives the distance to rounding.
-constexpr int kBrentBits = 22;
+// Brent bits: the distance is quadratic about an interior minimum, so a station found to 2^-18
+// of the bracket gives the distance to rounding; a minimum at a bracket end is a sampled station.
+constexpr int kBrentBits = 18;
 constexpr std::uintmax_t kBrentIterations = 40;
+// Fin plates: a minimum on an edge is linear in the coordinate along the other one, so it needs
+// more bits; the sweep stops when a pass moves less than this.
+constexpr int kFinBrentBits = 24;
+constexpr double kFinSweepTolerance = 1e-6;
 
 Vec3 PerpendicularPart(const Vec3& v, const Vec3& axis) { return v - v.dot(axis) * axis; }
 
@@ -84,31 +88,31 @@ Vec3 StoreSurface::FinPoint_B(const FinPlate& fin, double u, double v) const {
 }
 
 StoreSurface::Candidate StoreSurface::RingDistance(const ClearanceSurface& surface, const StorePose& pose,
-                                                   double s_m) const {
+                                                   double s_m, const SurfacePoint* center_hit) const {
   const Vec3 aft_A = -pose.R_AB.col(0);
   const Vec3 center_A = pose.p_AO_A + pose.R_AB * BodyPoint_B(s_m, 0.0, Vec3::UnitY());
   const double r = meridian_.Radius(s_m);
-  const SurfacePoint from_center = surface.Closest(center_A);
+  const SurfacePoint from_center = center_hit ? *center_hit : surface.Closest(center_A);
   if (r <= 0.0) return {from_center.signed_distance_m, center_A, from_center.p_A};
   // The ring point facing the surface's nearest point is the ring's nearest point for a plane, a
   // sphere or a parallel cylinder; re-aiming at the nearest point of that ring point converges
   // for any smooth surface.
-  Candidate best{std::numeric_limits<double>::infinity(), center_A, from_center.p_A};
-  Vec3 aim_A = from_center.p_A;
-  for (int iteration = 0; iteration < 3; ++iteration) {
+  const auto radial_toward = [&](const Vec3& aim_A) {
     const Vec3 toward_A = PerpendicularPart(aim_A - center_A, aft_A);
     const double length = toward_A.norm();
-    const Vec3 radial_A = length > 1e-300 ? Vec3(toward_A / length) : AnyNormalTo(aft_A);
+    return length > 1e-300 ? Vec3(toward_A / length) : AnyNormalTo(aft_A);
+  };
+  Vec3 radial_A = radial_toward(from_center.p_A);
+  Candidate best{std::numeric_limits<double>::infinity(), center_A, from_center.p_A};
+  for (int iteration = 0; iteration < 4; ++iteration) {
     const Vec3 ring_A = center_A + r * radial_A;
     const SurfacePoint hit = surface.Closest(ring_A);
-    if (hit.signed_distance_m < best.distance) {
-      const double turn = iteration == 0 ? 1.0 : (ring_A - best.p_A_store).norm() / r;
-      best = {hit.signed_distance_m, ring_A, hit.p_A};
-      if (turn < 1e-7) break;
-    } else {
-      break;
-    }
-    aim_A = hit.p_A;
+    if (!(hit.signed_distance_m < best.distance)) break;
+    best = {hit.signed_distance_m, ring_A, hit.p_A};
+    const Vec3 next_A = radial_toward(hit.p_A);
+    // Settled: a turn of e moves the ring point by r e and the distance by O(r e^2).
+    if ((next_A - radial_A).norm() < 1e-7) break;
+    radial_A = next_A;
   }
   // A ring center inside the surface's solid means the store is deep inside it.
   if (from_center.signed_distance_m < 0.0) best.distance = std::min(best.distance, from_center.signed_distance_m - r);
@@ -134,20 +138,26 @@ StoreSurfaceDistance StoreSurface::DistanceTo(const ClearanceSurface& surface, c
 
   // Cheap bound first: a ring's distance is at least its center's distance minus its radius, so
   // rings are evaluated in order of that bound until it exceeds the best found.
-  std::vector<std::pair<double, std::size_t>> order(n);
+  struct StationBound {
+    double bound;
+    std::size_t index;
+    SurfacePoint center_hit;
+  };
+  std::vector<StationBound> order(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 center_A = pose.p_AO_A + stations[i] * aft_A + nose_x_B_ * pose.R_AB.col(0);
-    order[i] = {surface.Closest(center_A).signed_distance_m - meridian_.StationRadii()[i], i};
+    const SurfacePoint hit = surface.Closest(center_A);
+    order[i] = {hit.signed_distance_m - meridian_.StationRadii()[i], i, hit};
   }
-  std::sort(order.begin(), order.end());
+  std::sort(order.begin(), order.end(), [](const StationBound& a, const StationBound& b) { return a.bound < b.bound; });
   Candidate best{std::numeric_limits<double>::infinity(), Vec3::Zero(), Vec3::Zero()};
   std::size_t best_station = 0;
-  for (const auto& [bound, i] : order) {
-    if (bound >= best.distance) break;
-    const Candidate c = RingDistance(surface, pose, stations[i]);
+  for (const StationBound& station : order) {
+    if (station.bound >= best.distance) break;
+    const Candidate c = RingDistance(surface, pose, stations[station.index], &station.center_hit);
     if (c.distance < best.distance) {
       best = c;
-      best_station = i;
+      best_station = station.index;
     }
   }
   // Refine between the neighbouring stations.
@@ -162,45 +172,50 @@ StoreSurfaceDistance StoreSurface::DistanceTo(const ClearanceSurface& surface, c
     }
   }
 
-  // Fins: corners, edge midpoints and center of each plate whose bounding sphere could beat the
-  // body, then a coordinate-wise refinement of the best plate.
+  // Fins: corners and center of each plate whose bounding sphere could beat the body, then a
+  // coordinate-wise refinement of the best plate.
   const FinPlate* best_fin = nullptr;
   double best_u = 0.0, best_v = 0.0;
   for (std::size_t k = 0; k < fins_.size(); ++k) {
     const Vec3 sphere_center_A = pose.p_AO_A + pose.R_AB * fin_spheres_[k].center_B;
     const double bound = surface.Closest(sphere_center_A).signed_distance_m - fin_spheres_[k].radius_m;
     if (bound >= best.distance) continue;
-    for (double u : {0.0, 0.5, 1.0}) {
-      for (double v : {0.0, 0.5, 1.0}) {
-        const Candidate c = FinDistance(surface, pose, fins_[k], u, v);
-        if (c.distance < best.distance) {
-          best = c;
-          best_fin = &fins_[k];
-          best_u = u;
-          best_v = v;
-        }
+    for (const auto& [u, v] : {std::pair{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}, {1.0, 1.0}, {0.5, 0.5}}) {
+      const Candidate c = FinDistance(surface, pose, fins_[k], u, v);
+      if (c.distance < best.distance) {
+        best = c;
+        best_fin = &fins_[k];
+        best_u = u;
+        best_v = v;
       }
     }
   }
   if (best_fin) {
-    for (int sweep = 0; sweep < 3; ++sweep) {
+    const auto fin_distance = [&](double u, double v) { return FinDistance(surface, pose, *best_fin, u, v).distance; };
+    const bool at_corner = best_u != 0.5;
+    // A corner beats the points just inside both of its edges: it is the plate's minimum unless the
+    // distance falls along an edge, where a one-dimensional search finds it. Otherwise (the plate
+    // about parallel to the surface) search both coordinates in turn.
+    const double step = 1e-4;
+    const double du = best_u == 0.0 ? step : -step, dv = best_v == 0.0 ? step : -step;
+    const bool falls_along_u = !at_corner || fin_distance(best_u + du, best_v) < best.distance;
+    const bool falls_along_v = !at_corner || fin_distance(best_u, best_v + dv) < best.distance;
+    for (int sweep = 0; sweep < 3 && (falls_along_u || falls_along_v); ++sweep) {
+      const double u_before = best_u, v_before = best_v;
       for (int coordinate = 0; coordinate < 2; ++coordinate) {
+        if (coordinate == 0 ? !falls_along_u : !falls_along_v) continue;
         double& x = coordinate == 0 ? best_u : best_v;
-        const double lo = std::max(0.0, x - 0.5), hi = std::min(1.0, x + 0.5);
         std::uintmax_t iterations = kBrentIterations;
         const auto [x_min, d] = boost::math::tools::brent_find_minima(
-            [&](double trial) {
-              return coordinate == 0 ? FinDistance(surface, pose, *best_fin, trial, best_v).distance
-                                     : FinDistance(surface, pose, *best_fin, best_u, trial).distance;
-            },
-            lo, hi, kBrentBits, iterations);
-        const Candidate c = coordinate == 0 ? FinDistance(surface, pose, *best_fin, x_min, best_v)
-                                            : FinDistance(surface, pose, *best_fin, best_u, x_min);
-        if (c.distance < best.distance) {
-          best = c;
+            [&](double trial) { return coordinate == 0 ? fin_distance(trial, best_v) : fin_distance(best_u, trial); }, 0.0,
+            1.0, kFinBrentBits, iterations);
+        if (d < best.distance) {
+          best = coordinate == 0 ? FinDistance(surface, pose, *best_fin, x_min, best_v)
+                                 : FinDistance(surface, pose, *best_fin, best_u, x_min);
           x = x_min;
         }
       }
+      if (std::abs(best_u - u_before) + std::abs(best_v - v_before) < kFinSweepTolerance) break;
     }
   }
 

@@ -6,6 +6,7 @@
 // Thread safety: immutable after construction; concurrent queries are safe.
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "engine/clearance/meridian.hpp"
@@ -72,7 +73,9 @@ class StoreSurface {
     Vec3 p_A_store;
     Vec3 p_A_surface;
   };
-  Candidate RingDistance(const ClearanceSurface& surface, const StorePose& pose, double s_m) const;
+  /// `center_hit`: the surface's nearest point to the ring center, if already known.
+  Candidate RingDistance(const ClearanceSurface& surface, const StorePose& pose, double s_m,
+                         const SurfacePoint* center_hit = nullptr) const;
   Candidate FinDistance(const ClearanceSurface& surface, const StorePose& pose, const FinPlate& fin, double u,
                         double v) const;
 
