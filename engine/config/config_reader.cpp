@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "engine/config/clearance_reader.hpp"
 #include "engine/config/config_checks.hpp"
 #include "engine/config/json_file.hpp"
 #include "engine/config/json_reader.hpp"
@@ -348,6 +349,7 @@ Configuration ParseConfiguration(const nlohmann::json& document, Diagnostics& di
   }
   if (auto release = root.OptionalObject("release")) config.release = ReadRelease(std::move(*release));
   config.trajectory = ReadTrajectory(root.OptionalObject("trajectory"));
+  config.clearance = ReadClearanceOptions(root.OptionalObject("clearance"));
   root.Finish();
 
   // Cross-component rules need the structure to be sound.

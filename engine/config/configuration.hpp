@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/clearance/clearance_options.hpp"
 #include "engine/common/units.hpp"
 #include "engine/geometry/airframe_description.hpp"
 
@@ -65,6 +66,7 @@ struct Configuration {
   geometry::AirframeDescription airframe;
   std::optional<ReleaseDescription> release;
   TrajectoryOptions trajectory;
+  clearance::ClearanceOptions clearance;  ///< `/clearance`: contact margin, stroke exclusion, criteria
 };
 
 }  // namespace storesep::config
