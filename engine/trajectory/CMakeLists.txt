@@ -5,9 +5,10 @@ add_library(storesep_trajectory
   simulate.cpp
   store_aerodynamics.cpp
   store_case.cpp
+  trajectory_clearance.cpp
   trajectory_result.cpp
 )
 add_library(storesep::trajectory ALIAS storesep_trajectory)
 target_link_libraries(storesep_trajectory
-  PUBLIC storesep::loads storesep::dynamics storesep::flow storesep::config
+  PUBLIC storesep::clearance storesep::loads storesep::dynamics storesep::flow storesep::config
   PRIVATE storesep::compile_options)

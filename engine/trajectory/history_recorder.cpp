@@ -20,6 +20,9 @@ constexpr const char* kChannels[][2] = {
     {"Cm", "1"},          {"Cn", "1"},           {"Cl", "1"},           {"CN_buoyancy", "1"},
     {"CN_slender_body", "1"}, {"CN_crossflow", "1"}, {"CN_empennage", "1"}, {"Cm_buoyancy", "1"},
     {"Cm_slender_body", "1"}, {"Cm_crossflow", "1"}, {"Cm_empennage", "1"}, {"q_inf_s_Pa", "Pa"},
+    // Clearance: distance to the nearest counting component (NaN if none counts) and its index in
+    // TrajectoryResult::clearance.components (-1 if none).
+    {"miss_distance_m", "m"}, {"nearest_component", "index"},
 };
 
 /// Angle difference wrapped to (-pi, pi], so a roll through 180 deg stays continuous in change.
@@ -35,7 +38,8 @@ HistoryRecorder::HistoryRecorder(const StoreCase& store_case) : case_(store_case
   for (const auto& channel : kChannels) history_.channels.push_back({channel[0], channel[1], {}});
 }
 
-void HistoryRecorder::Record(double t_s, const dynamics::RigidBodyState& state, const AerodynamicLoads& loads) {
+void HistoryRecorder::Record(double t_s, const dynamics::RigidBodyState& state, const AerodynamicLoads& loads,
+                             const clearance::ClearanceSample& clearance) {
   using units::RadiansToDegrees;
   const Mat3 R = state.q_AB.toRotationMatrix();
   const Vec3 p_cg = state.p_AO_A + R * case_.mass.p_OC_B();
@@ -53,7 +57,8 @@ void HistoryRecorder::Record(double t_s, const dynamics::RigidBodyState& state, 
                            loads.total.yaw, loads.total.roll, loads.body.buoyancy.normal, loads.body.slender_body.normal,
                            loads.body.crossflow.normal, loads.empennage.normal, loads.body.buoyancy.pitch,
                            loads.body.slender_body.pitch, loads.body.crossflow.pitch, loads.empennage.pitch,
-                           loads.dynamic_pressure_Pa};
+                           loads.dynamic_pressure_Pa, clearance.miss_distance_m,
+                           static_cast<double>(clearance.nearest_component)};
   static_assert(std::size(values) == std::size(kChannels));
   history_.t_s.push_back(t_s);
   for (std::size_t i = 0; i < std::size(values); ++i) history_.channels[i].values.push_back(values[i]);

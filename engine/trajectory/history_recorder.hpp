@@ -4,6 +4,7 @@
 
 #include <cstddef>
 
+#include "engine/clearance/clearance_tracker.hpp"
 #include "engine/dynamics/rigid_body.hpp"
 #include "engine/trajectory/store_aerodynamics.hpp"
 #include "engine/trajectory/store_case.hpp"
@@ -14,8 +15,9 @@ namespace storesep::trajectory {
 class HistoryRecorder {
  public:
   explicit HistoryRecorder(const StoreCase& store_case);
-  /// Appends one output time.
-  void Record(double t_s, const dynamics::RigidBodyState& state, const AerodynamicLoads& loads);
+  /// Appends one output time; `clearance` gives the miss distance and nearest component there.
+  void Record(double t_s, const dynamics::RigidBodyState& state, const AerodynamicLoads& loads,
+              const clearance::ClearanceSample& clearance);
   /// Hands the history over (the recorder is empty afterwards).
   TimeHistory Take() { return std::move(history_); }
   const TrajectoryMaxima& Maxima() const { return maxima_; }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <exception>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -9,6 +10,7 @@
 
 #include "engine/dynamics/state_derivative.hpp"
 #include "engine/trajectory/history_recorder.hpp"
+#include "engine/trajectory/trajectory_clearance.hpp"
 
 namespace storesep::trajectory {
 namespace {
@@ -88,9 +90,17 @@ TrajectoryResult SimulateTrajectory(const flow::AirframeFlow& airframe, const St
     };
     dynamics::CalcStateDerivative(store_case.mass, store_case.flight.g_A, loads_fn, x, dxdt, t);
   };
+  std::optional<clearance::ClearanceTracker> tracker;
+  if (store_case.clearance_model) {
+    tracker.emplace(*store_case.clearance_model, store_case.clearance, store_case.carriage_state.p_AO_A,
+                    store_case.ejector_direction_A);
+    if (ejectors.Count() == 0) tracker->SetStrokeEnded(0.0);
+  }
+  std::optional<clearance::Contact> contact;
   const auto record = [&](double t, const StateArray& x) {
     const dynamics::RigidBodyState s = dynamics::UnpackState(x);
-    recorder.Record(t, s, aerodynamics.Evaluate(airframe, s, workspace.aerodynamics));
+    const clearance::ClearanceSample nearest = tracker ? tracker->Sample(t, PoseOf(s)) : clearance::ClearanceSample{};
+    recorder.Record(t, s, aerodynamics.Evaluate(airframe, s, workspace.aerodynamics), nearest);
   };
   const auto finish = [&](TrajectoryStatus status, double t, std::string message) {
     result.status = status;
@@ -99,7 +109,17 @@ TrajectoryResult SimulateTrajectory(const flow::AirframeFlow& airframe, const St
     result.derivative_evaluations = evaluations;
     result.maxima = recorder.Maxima();
     result.history = recorder.Take();
+    if (tracker) {
+      result.clearance = SummarizeClearance(*tracker, contact);
+      result.clearance.verdict = clearance::EvaluateSeparationCriteria(store_case.clearance.criteria, CriteriaInputsFor(result));
+    }
     return result;
+  };
+  const auto collision_message = [&](const clearance::Contact& c) {
+    std::ostringstream message;
+    message << "collision with " << store_case.clearance_model->Components()[c.component].name << " at t = " << c.t_s
+            << " s";
+    return message.str();
   };
 
   try {
@@ -108,6 +128,11 @@ TrajectoryResult SimulateTrajectory(const flow::AirframeFlow& airframe, const St
     StateArray x = dynamics::PackState(store_case.initial_state);
     const double initial_step = std::min(1e-3, options.output_interval_s);
     stepper.initialize(x, 0.0, initial_step);
+    if (tracker) contact = tracker->Start(0.0, PoseOf(store_case.initial_state));
+    if (contact) {
+      record(0.0, x);
+      return finish(TrajectoryStatus::kCollision, 0.0, collision_message(*contact));
+    }
     std::size_t next_output = 0;
     const auto output_time = [&](std::size_t k) { return std::min(k * options.output_interval_s, end_time); };
     const std::size_t output_count = static_cast<std::size_t>(std::floor(end_time / options.output_interval_s + 1e-9)) + 1;
@@ -137,12 +162,24 @@ TrajectoryResult SimulateTrajectory(const flow::AirframeFlow& airframe, const St
         }
       }
 
-      while (next_output < output_count && output_time(next_output) <= std::min(t_segment_end, end_time) + 1e-12) {
+      // Clearance over the segment on the dense output, before the outputs: a contact ends the
+      // trajectory and the history with it.
+      if (tracker) {
+        contact = tracker->Step(t0, std::min(t_segment_end, end_time), [&](double t) {
+          StateArray sample;
+          stepper.calc_state(t, sample);
+          return PoseOf(dynamics::UnpackState(sample));
+        });
+      }
+      const double t_record_end = contact ? contact->t_s : std::min(t_segment_end, end_time);
+      while (next_output < output_count && output_time(next_output) <= t_record_end + 1e-12) {
         StateArray out;
         stepper.calc_state(output_time(next_output), out);
         record(output_time(next_output), out);
         ++next_output;
       }
+
+      if (contact) return finish(TrajectoryStatus::kCollision, contact->t_s, collision_message(*contact));
 
       if (ended_foot < ejectors.Count()) {
         StateArray restart;
@@ -152,6 +189,7 @@ TrajectoryResult SimulateTrajectory(const flow::AirframeFlow& airframe, const St
           const auto s = dynamics::UnpackState(restart);
           result.end_of_stroke = {true, t_segment_end, s.q_AB.toRotationMatrix().col(2).dot(s.v_AO_A), s.w_AB_B.y()};
           stroke_pending = false;
+          if (tracker) tracker->SetStrokeEnded(t_segment_end);
         }
         stepper.initialize(restart, t_segment_end, std::max(stepper.current_time_step(), 1e-6));
         continue;

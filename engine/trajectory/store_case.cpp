@@ -50,7 +50,14 @@ flow::AirframeFlowOptions AirframeFlowOptionsFor(const config::Configuration& co
   return options;
 }
 
-StoreCase MakeStoreCase(const config::Configuration& config) {
+std::shared_ptr<const clearance::AirframeClearanceModel> MakeClearanceModel(const config::Configuration& config) {
+  if (!config.release) throw std::invalid_argument("the configuration has no /release");
+  return std::make_shared<const clearance::AirframeClearanceModel>(config.airframe, config.release->store,
+                                                                   config.clearance.model);
+}
+
+StoreCase MakeStoreCase(const config::Configuration& config,
+                        std::shared_ptr<const clearance::AirframeClearanceModel> clearance_model) {
   if (!config.release) throw std::invalid_argument("the configuration has no /release");
   const auto& release = *config.release;
   const geometry::StoreInstance* store = config.airframe.FindStore(release.store);
@@ -99,7 +106,7 @@ StoreCase MakeStoreCase(const config::Configuration& config) {
     ejectors.push_back(std::move(model));
   }
 
-  return StoreCase{store->name,
+  StoreCase store_case{store->name,
                    ResolveFlight(config.flight),
                    dynamics::MassProperties::AboutMomentCenter(type.mass.mass_kg, type.mass.p_O_cg_B, type.mass.inertia_O_B),
                    std::move(profile),
@@ -112,7 +119,10 @@ StoreCase MakeStoreCase(const config::Configuration& config) {
                    down_normal_A,
                    carriage,
                    initial,
-                   config.trajectory};
+                   config.trajectory,
+                   clearance_model ? std::move(clearance_model) : MakeClearanceModel(config),
+                   config.clearance};
+  return store_case;
 }
 
 }  // namespace storesep::trajectory

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/clearance/airframe_clearance_model.hpp"
 #include "engine/common/vector_types.hpp"
 #include "engine/config/configuration.hpp"
 #include "engine/dynamics/rigid_body.hpp"
@@ -63,12 +64,22 @@ struct StoreCase {
   dynamics::RigidBodyState carriage_state;  ///< at carriage, at rest
   dynamics::RigidBodyState initial_state;   ///< released: dropped, ejected, pitching
   config::TrajectoryOptions options;
+  /// What the store can hit (immutable, shareable between runs of one configuration); null: no
+  /// clearance evaluation.
+  std::shared_ptr<const clearance::AirframeClearanceModel> clearance_model;
+  clearance::ClearanceOptions clearance;
 };
 
 /// Builds the case of the configuration's released store. Throws std::invalid_argument with a
 /// sentence naming the problem if the configuration has no release or the store cannot fly
 /// (e.g. a mass property the dynamics rejects).
-StoreCase MakeStoreCase(const config::Configuration& config);
+/// The clearance model is built from the configuration's airframe; pass one already built for this
+/// configuration (e.g. shared by the runs of a sweep) to reuse it.
+StoreCase MakeStoreCase(const config::Configuration& config,
+                        std::shared_ptr<const clearance::AirframeClearanceModel> clearance_model = nullptr);
+
+/// The clearance model of a configuration's released store.
+std::shared_ptr<const clearance::AirframeClearanceModel> MakeClearanceModel(const config::Configuration& config);
 
 /// The AirframeFlow a configuration's release needs (its cache key, with the airframe).
 flow::AirframeFlowOptions AirframeFlowOptionsFor(const config::Configuration& config);

@@ -3,8 +3,12 @@
 // history on the output grid. Positions and velocities in the aircraft frame A (ξ forward,
 // η right, ζ down), angles in radians, SI units; channel names carry their unit.
 
+#include <array>
+#include <limits>
 #include <string>
 #include <vector>
+
+#include "engine/clearance/separation_criteria.hpp"
 
 namespace storesep::trajectory {
 
@@ -58,6 +62,35 @@ struct TrajectoryMaxima {
   double max_abs_r_radps = 0.0;
 };
 
+/// Minimum distance from the released store to one component over the trajectory.
+struct ComponentClearanceSummary {
+  std::string name;  ///< "fuselage", "wing", a pylon ("P1", right-wing image "P1_image"), rack, store, "S2_fin1"
+  std::string kind;  ///< "fuselage", "wing", "pylon", "rack", "store", "fin"
+  bool evaluated = false;  ///< false if it never counted (excluded by the stroke rule throughout)
+  double min_distance_m = std::numeric_limits<double>::infinity();
+  double t_s = 0.0;
+  std::array<double, 3> p_A_on_store_m{};      ///< aircraft frame A
+  std::array<double, 3> p_A_on_component_m{};
+};
+
+/// Clearance of the trajectory (engine/clearance): minima refined between integrator steps,
+/// contact, and the safe-separation verdict. The history's `nearest_component` channel holds
+/// indices into `components` (-1: none counted).
+struct ClearanceSummary {
+  bool evaluated = false;  ///< false when the case has no clearance model
+  double min_distance_m = std::numeric_limits<double>::infinity();
+  double t_min_s = 0.0;
+  std::string nearest_component;
+  std::array<double, 3> p_A_on_store_m{};
+  std::array<double, 3> p_A_on_component_m{};
+  std::vector<ComponentClearanceSummary> components;
+  bool collision = false;
+  std::string collision_component;
+  double collision_t_s = 0.0;
+  clearance::SeparationVerdict verdict;
+  long distance_evaluations = 0;  ///< store-to-component distance evaluations
+};
+
 struct TrajectoryResult {
   TrajectoryStatus status = TrajectoryStatus::kInternalError;
   std::string message;
@@ -66,6 +99,7 @@ struct TrajectoryResult {
   int accepted_steps = 0;
   EndOfStroke end_of_stroke;
   TrajectoryMaxima maxima;
+  ClearanceSummary clearance;
   TimeHistory history;
 };
 

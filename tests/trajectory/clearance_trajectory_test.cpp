@@ -1,0 +1,101 @@
+// Clearance along whole trajectories on the reference configuration (store Sc with fins under the
+// left wing pylon): a store thrown up into its pylon collides with it at the ballistic time; a
+// normal release clears, its minimum distance at the start; the history carries the miss
+// distance and the nearest component.
+
+#include <cmath>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "engine/common/units.hpp"
+#include "engine/config/config_reader.hpp"
+#include "engine/config/json_file.hpp"
+#include "engine/trajectory/simulate.hpp"
+
+namespace storesep::trajectory {
+namespace {
+
+using nlohmann::json;
+const std::filesystem::path kConfigs = std::filesystem::path(STORESEP_SOURCE_DIR) / "configs";
+constexpr double kFoot = units::kMetresPerFoot;
+
+json Bundled(const std::string& name) {
+  std::vector<std::string> errors;
+  return *config::ReadJsonFile(kConfigs / name, name, errors);
+}
+
+config::Configuration Parse(const json& document) {
+  config::Diagnostics diagnostics;
+  config::Configuration config = config::ParseConfiguration(document, diagnostics);
+  EXPECT_TRUE(diagnostics.Empty()) << diagnostics.Format("test").front();
+  return config;
+}
+
+TrajectoryResult Fly(const config::Configuration& config, StoreCase store_case) {
+  const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, AirframeFlowOptionsFor(config));
+  TrajectoryWorkspace workspace;
+  return SimulateTrajectory(airframe, store_case, workspace);
+}
+
+TEST(ClearanceTrajectory, StoreThrownUpIntoItsPylonCollidesAtTheBallisticTime) {
+  // In near vacuum and level flight the store moves ballistically: thrown up at 3 m/s from one
+  // radius (0.625 ft) below carriage, its top reaches the pylon tip (flat, at the carriage
+  // position of the store's top) when 3 t - g t^2 / 2 = 0.625 ft.
+  json document = Bundled("single_sc_finned.json");
+  document["flight"]["density"] = 1e-15;
+  document["flight"]["alpha_deg"] = 0.0;
+  const config::Configuration config = Parse(document);
+  StoreCase store_case = MakeStoreCase(config);
+  const double up = 3.0;
+  store_case.initial_state.v_AO_A = -up * store_case.ejector_direction_A;
+  const TrajectoryResult r = Fly(config, store_case);
+  ASSERT_EQ(r.status, TrajectoryStatus::kCollision) << r.message;
+  ASSERT_TRUE(r.clearance.collision);
+  EXPECT_EQ(r.clearance.collision_component, "P1");
+  const double g = units::kStandardGravity_mps2, gap = 0.625 * kFoot;
+  const double t_contact = (up - std::sqrt(up * up - 2.0 * g * gap)) / g;
+  EXPECT_NEAR(r.clearance.collision_t_s, t_contact, 1e-6);
+  EXPECT_NEAR(r.t_end_s, t_contact, 1e-6);
+  EXPECT_NE(r.message.find("P1"), std::string::npos);
+  EXPECT_FALSE(r.clearance.verdict.safe);
+  EXPECT_EQ(r.clearance.verdict.first_failed, "no_collision");
+  // The history stops at the contact.
+  EXPECT_LE(r.history.t_s.back(), t_contact);
+}
+
+TEST(ClearanceTrajectory, NormalReleaseClearsWithItsMinimumAtTheStart) {
+  const config::Configuration config = Parse(Bundled("single_sc_finned.json"));
+  const TrajectoryResult r = Fly(config, MakeStoreCase(config));
+  ASSERT_EQ(r.status, TrajectoryStatus::kReachedEndTime) << r.message;
+  const ClearanceSummary& c = r.clearance;
+  ASSERT_TRUE(c.evaluated);
+  EXPECT_FALSE(c.collision);
+  // At release the upper fin's tip is level with the pylon tip and 0.25 ft aft of its trailing
+  // edge (fins end at the store's base, the pylon's trailing edge is 7.0 ft aft of the store's
+  // nose): the nearest pair, and the store only moves away from there.
+  EXPECT_EQ(c.nearest_component, "P1");
+  EXPECT_LT(c.t_min_s, 0.01);
+  const double fin_half_thickness = 0.5 * 0.02 * kFoot;
+  EXPECT_NEAR(c.min_distance_m, 0.25 * kFoot - fin_half_thickness, 0.01 * kFoot);
+  EXPECT_GT(c.min_distance_m, 0.0);
+  // Every component of the airframe appears; the fuselage and the image pylon are far.
+  ASSERT_EQ(c.components.size(), 4u);  // fuselage, wing, P1, P1_image
+  for (const auto& component : c.components) {
+    EXPECT_GE(component.min_distance_m, c.min_distance_m) << component.name;
+  }
+  // History: the miss distance grows from the start and names P1 first.
+  const Channel* miss = r.history.Find("miss_distance_m");
+  const Channel* nearest = r.history.Find("nearest_component");
+  ASSERT_TRUE(miss && nearest);
+  EXPECT_NEAR(miss->values.front(), c.min_distance_m, 1e-9);
+  EXPECT_GT(miss->values.back(), 1.0);
+  EXPECT_EQ(c.components.at(static_cast<std::size_t>(nearest->values.front())).name, "P1");
+  // The bundled criteria (1 inch miss, 2 ft below by 0.5 s, attitude and rate limits) hold.
+  EXPECT_TRUE(c.verdict.safe) << c.verdict.first_failed;
+  EXPECT_EQ(c.verdict.outcomes.size(), 6u);
+}
+
+}  // namespace
+}  // namespace storesep::trajectory
