@@ -29,6 +29,21 @@ with tempfile.TemporaryDirectory() as folder:
                 failures.append(f"{name}: non-finite values")
         if not (f["history/dzeta_m"][-1] > f["history/dzeta_m"][0]):
             failures.append("the released store does not fall")
+        # Clearance: the nearest-component channel indexes the names attribute; the miss distance
+        # at the first output is the recorded minimum when that is at the start.
+        names = f.attrs["clearance_component_names"].split(",")
+        nearest = f["history/nearest_component"][:]
+        miss = f["history/miss_distance_m"]
+        if miss.attrs["units"] != "m" or not numpy.all(numpy.isfinite(miss[:])) or not numpy.all(miss[:] > 0):
+            failures.append("miss_distance_m: units or values")
+        if not numpy.all((nearest >= 0) & (nearest < len(names))):
+            failures.append(f"nearest_component: indices outside {names}")
+        if f.attrs["clearance_nearest_component"] not in names:
+            failures.append(f"clearance_nearest_component {f.attrs['clearance_nearest_component']} not in {names}")
+        if f.attrs["clearance_min_distance_m"] > miss[:].min() + 1e-12:
+            failures.append("the refined minimum exceeds a sampled miss distance")
+        if f.attrs["clearance_verdict"] not in ("safe", "unsafe"):
+            failures.append(f"clearance_verdict {f.attrs['clearance_verdict']}")
     for failure in failures:
         print("FAIL:", failure)
     print(f"checked {path}: {len(failures)} failures")

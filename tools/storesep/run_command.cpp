@@ -32,6 +32,70 @@ bool WriteCsv(const trajectory::TimeHistory& history, const std::string& path) {
   return static_cast<bool>(out);
 }
 
+nlohmann::json ClearanceJson(const trajectory::ClearanceSummary& c) {
+  if (!c.evaluated) return nullptr;
+  // JSON has no infinity: a component never evaluated has a null distance.
+  const auto distance = [](bool evaluated, double d) { return evaluated ? nlohmann::json(d) : nlohmann::json(nullptr); };
+  nlohmann::json components = nlohmann::json::array();
+  for (const auto& component : c.components) {
+    components.push_back({{"name", component.name},
+                          {"kind", component.kind},
+                          {"min_distance_m", distance(component.evaluated, component.min_distance_m)},
+                          {"t_s", component.t_s},
+                          {"p_A_on_store_m", component.p_A_on_store_m},
+                          {"p_A_on_component_m", component.p_A_on_component_m}});
+  }
+  nlohmann::json criteria = nlohmann::json::array();
+  for (const auto& outcome : c.verdict.outcomes) {
+    criteria.push_back({{"name", outcome.name}, {"passed", outcome.passed}, {"detail", outcome.detail}});
+  }
+  const bool any = !c.nearest_component.empty();
+  return {{"min_distance_m", distance(any, c.min_distance_m)},
+          {"t_min_s", c.t_min_s},
+          {"nearest_component", c.nearest_component},
+          {"p_A_on_store_m", c.p_A_on_store_m},
+          {"p_A_on_component_m", c.p_A_on_component_m},
+          {"collision", c.collision},
+          {"collision_component", c.collision_component},
+          {"collision_t_s", c.collision_t_s},
+          {"verdict", c.verdict.safe ? "safe" : "unsafe"},
+          {"first_failed_criterion", c.verdict.first_failed},
+          {"criteria", criteria},
+          {"components", components},
+          {"distance_evaluations", c.distance_evaluations}};
+}
+
+void PrintClearance(const trajectory::ClearanceSummary& c, std::ostream& out) {
+  if (!c.evaluated) return;
+  char line[320];
+  if (!c.nearest_component.empty()) {
+    std::snprintf(line, sizeof line, "clearance: minimum %.4f m to %s at t %.5f s (store point %.3f %.3f %.3f m, component point %.3f %.3f %.3f m)\n",
+                  c.min_distance_m, c.nearest_component.c_str(), c.t_min_s, c.p_A_on_store_m[0], c.p_A_on_store_m[1],
+                  c.p_A_on_store_m[2], c.p_A_on_component_m[0], c.p_A_on_component_m[1], c.p_A_on_component_m[2]);
+    out << line;
+  }
+  if (c.collision) {
+    std::snprintf(line, sizeof line, "collision: %s at t %.5f s\n", c.collision_component.c_str(), c.collision_t_s);
+    out << line;
+  }
+  out << "  component         kind      min_distance_m   t_s\n";
+  for (const auto& component : c.components) {
+    if (component.evaluated) {
+      std::snprintf(line, sizeof line, "  %-17s %-9s %14.4f %9.5f\n", component.name.c_str(), component.kind.c_str(),
+                    component.min_distance_m, component.t_s);
+    } else {
+      std::snprintf(line, sizeof line, "  %-17s %-9s %14s %9s\n", component.name.c_str(), component.kind.c_str(), "-", "-");
+    }
+    out << line;
+  }
+  out << "verdict: " << (c.verdict.safe ? "safe" : "unsafe");
+  if (!c.verdict.safe) out << " (first failed: " << c.verdict.first_failed << ")";
+  out << '\n';
+  for (const auto& outcome : c.verdict.outcomes) {
+    out << "  " << (outcome.passed ? "pass " : "FAIL ") << outcome.name << ": " << outcome.detail << '\n';
+  }
+}
+
 nlohmann::json ToJson(const trajectory::TrajectoryResult& r) {
   nlohmann::json history = {{"t_s", r.history.t_s}};
   for (const auto& channel : r.history.channels) history[channel.name] = channel.values;
@@ -52,6 +116,7 @@ nlohmann::json ToJson(const trajectory::TrajectoryResult& r) {
             {"max_abs_dphi_deg", units::RadiansToDegrees(r.maxima.max_abs_dphi_rad)},
             {"max_abs_q_degps", units::RadiansToDegrees(r.maxima.max_abs_q_radps)},
             {"max_abs_r_degps", units::RadiansToDegrees(r.maxima.max_abs_r_radps)}}},
+          {"clearance", ClearanceJson(r.clearance)},
           {"history", history}};
 }
 
@@ -83,6 +148,7 @@ void PrintSummary(const trajectory::TrajectoryResult& r, std::ostream& out) {
                 last("dzeta_m"), last("dtheta_deg"), last("dpsi_deg"), units::RadiansToDegrees(r.maxima.max_abs_dtheta_rad),
                 units::RadiansToDegrees(r.maxima.max_abs_q_radps));
   out << line;
+  PrintClearance(r.clearance, out);
 }
 
 }  // namespace

@@ -46,6 +46,20 @@ void WriteTrajectoryH5(const trajectory::TrajectoryResult& result, const std::st
     WriteAttribute(file, "max_abs_dphi_rad", result.maxima.max_abs_dphi_rad);
     WriteAttribute(file, "max_abs_q_radps", result.maxima.max_abs_q_radps);
     WriteAttribute(file, "config_json", config_text);
+    if (result.clearance.evaluated) {
+      const trajectory::ClearanceSummary& c = result.clearance;
+      std::string names;
+      for (const auto& component : c.components) names += (names.empty() ? "" : ",") + component.name;
+      // The history's nearest_component channel indexes this comma-separated list.
+      WriteAttribute(file, "clearance_component_names", names);
+      WriteAttribute(file, "clearance_min_distance_m", c.min_distance_m);
+      WriteAttribute(file, "clearance_t_min_s", c.t_min_s);
+      WriteAttribute(file, "clearance_nearest_component", c.nearest_component);
+      WriteAttribute(file, "clearance_collision_component", c.collision_component);
+      WriteAttribute(file, "clearance_collision_t_s", c.collision_t_s);
+      WriteAttribute(file, "clearance_verdict", std::string(c.verdict.safe ? "safe" : "unsafe"));
+      WriteAttribute(file, "clearance_first_failed_criterion", c.verdict.first_failed);
+    }
 
     Handle time = WriteVector(file, "t_s", result.history.t_s, "s");
     Check(H5DSset_scale(time, "time"), "make t_s a dimension scale");
