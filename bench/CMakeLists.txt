@@ -18,3 +18,6 @@ target_compile_definitions(sweep_bench PRIVATE STORESEP_BENCH_SOURCE_DIR="${PROJ
 add_executable(wing_pylon_bench wing_pylon_bench.cpp)
 target_link_libraries(wing_pylon_bench PRIVATE storesep::flow storesep::config benchmark::benchmark storesep::compile_options)
 target_compile_definitions(wing_pylon_bench PRIVATE STORESEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(clearance_bench clearance_bench.cpp)
+target_link_libraries(clearance_bench PRIVATE storesep::trajectory storesep::config benchmark::benchmark storesep::compile_options)
+target_compile_definitions(clearance_bench PRIVATE STORESEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,86 @@
+// Cost of the clearance evaluation on the finned reference store (configs/single_sc_finned.json):
+// one store-to-component distance, one output-time sample (nearest component), and the tracker's
+// work per integrator step along the first 0.3 s of a ballistic drop from the release point (the
+// steps where the store is near the pylon, the expensive part), to set against a load evaluation
+// (trajectory_bench BM_FinnedStoreLoadEvaluation).
+
+#include <filesystem>
+
+#include <benchmark/benchmark.h>
+
+#include "engine/clearance/clearance_tracker.hpp"
+#include "engine/config/config_reader.hpp"
+#include "engine/trajectory/store_case.hpp"
+#include "engine/trajectory/trajectory_clearance.hpp"
+
+namespace {
+
+using namespace storesep;
+
+const config::Configuration& FinnedStore() {
+  static const config::Configuration config =
+      *config::LoadConfiguration(std::filesystem::path(STORESEP_SOURCE_DIR) / "configs/single_sc_finned.json").configuration;
+  return config;
+}
+
+const trajectory::StoreCase& FinnedCase() {
+  static const trajectory::StoreCase store_case = trajectory::MakeStoreCase(FinnedStore());
+  return store_case;
+}
+
+/// Ballistic drop from the release state, pitching nose up at 20 deg/s.
+clearance::StorePose DropPose(double t) {
+  const auto& c = FinnedCase();
+  clearance::StorePose pose = trajectory::PoseOf(c.initial_state);
+  pose.p_AO_A += c.initial_state.v_AO_A * t + 0.5 * c.flight.g_A * t * t;
+  pose.v_AO_A = c.initial_state.v_AO_A + c.flight.g_A * t;
+  const double q = 20.0 * units::kRadiansPerDegree;
+  pose.R_AB = pose.R_AB * Eigen::AngleAxisd(q * t, Vec3::UnitY()).toRotationMatrix();
+  pose.w_AB_B = Vec3(0.0, q, 0.0);
+  return pose;
+}
+
+void BM_ClearanceModelBuild(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(trajectory::MakeClearanceModel(FinnedStore())->Components().size());
+}
+BENCHMARK(BM_ClearanceModelBuild)->Unit(benchmark::kMillisecond);
+
+void BM_StoreToComponentDistance(benchmark::State& state) {
+  const auto& model = *FinnedCase().clearance_model;
+  const auto& component = model.Components().at(static_cast<std::size_t>(state.range(0)));
+  const clearance::StorePose pose = DropPose(0.0);
+  for (auto _ : state) benchmark::DoNotOptimize(model.Store().DistanceTo(*component.surface, pose).signed_distance_m);
+  state.SetLabel(component.name);
+}
+BENCHMARK(BM_StoreToComponentDistance)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+
+void BM_ClearanceSample(benchmark::State& state) {
+  const auto& c = FinnedCase();
+  clearance::ClearanceTracker tracker(*c.clearance_model, c.clearance, c.carriage_state.p_AO_A, c.ejector_direction_A);
+  tracker.SetStrokeEnded(0.0);
+  const clearance::StorePose pose = DropPose(0.0);
+  for (auto _ : state) benchmark::DoNotOptimize(tracker.Sample(0.0, pose).miss_distance_m);
+}
+BENCHMARK(BM_ClearanceSample)->Unit(benchmark::kMicrosecond);
+
+void BM_ClearancePerIntegratorStep(benchmark::State& state) {
+  const auto& c = FinnedCase();
+  const double step = 0.005;
+  const int steps = 60;
+  long evaluations = 0;
+  for (auto _ : state) {
+    clearance::ClearanceTracker tracker(*c.clearance_model, c.clearance, c.carriage_state.p_AO_A, c.ejector_direction_A);
+    tracker.SetStrokeEnded(0.0);
+    benchmark::DoNotOptimize(tracker.Start(0.0, DropPose(0.0)));
+    for (int k = 0; k < steps; ++k) benchmark::DoNotOptimize(tracker.Step(k * step, (k + 1) * step, DropPose));
+    evaluations = tracker.DistanceEvaluations();
+  }
+  state.counters["distance_evaluations_per_step"] = static_cast<double>(evaluations) / (steps + 1);
+  state.counters["per_step_s"] =
+      benchmark::Counter(steps + 1, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ClearancePerIntegratorStep)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
