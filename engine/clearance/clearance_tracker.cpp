@@ -67,9 +67,20 @@ std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const Po
     LastEvaluation previous = last_[c];
     last_[c].valid = false;
     if (!Counts(c, t1_s, pose1)) continue;
+    // Where the component starts to count, if inside the step (the stroke exclusion ending there):
+    // the distance at that moment belongs to the trajectory and may be its minimum.
+    double t_start = t0_s;
+    if (!Counts(c, t0_s, pose_at(t0_s))) {
+      double lo = t0_s, hi = t1_s;
+      for (int i = 0; i < kContactBisections && hi - lo > 1e-14; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (Counts(c, mid, pose_at(mid)) ? hi : lo) = mid;
+      }
+      t_start = hi;
+    }
     // A component that was not closing at the step's start, cannot come closer than its recorded
     // minimum and cannot reach the contact margin needs no exact distance this step.
-    const bool same_start = previous.valid && previous.t_s == t0_s;
+    const bool same_start = previous.valid && previous.t_s == t_start;
     const bool closing = same_start && previous.rate_mps < 0.0;
     const double bound = model_.Store().LowerBound(components[c].surface->Bounds(), pose1);
     if (!closing && bound > std::max(minima_[c].distance_m, options_.contact_margin_m)) continue;
@@ -77,16 +88,23 @@ std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const Po
     const StoreSurfaceDistance d1 = Distance(c, pose1);
     double t_low = t1_s, d_low = d1.signed_distance_m;
     Offer(c, t1_s, d1);
-    if (!same_start && Counts(c, t0_s, pose_at(t0_s))) {
-      // Skipped at the step's start: its rate there tells whether the minimum may be inside.
-      const StoreSurfaceDistance d0 = Distance(c, pose_at(t0_s));
-      previous = {true, t0_s, d0.signed_distance_m, d0.rate_mps};
+    if (!same_start) {
+      // Not evaluated at the start (skipped, or only counting from there): its rate there tells
+      // whether the minimum may be inside.
+      const StoreSurfaceDistance d0 = Distance(c, pose_at(t_start));
+      Offer(c, t_start, d0);
+      previous = {true, t_start, d0.signed_distance_m, d0.rate_mps};
+      if (d0.signed_distance_m < d_low) {
+        t_low = t_start;
+        d_low = d0.signed_distance_m;
+      }
     }
-    if (previous.valid && previous.rate_mps < 0.0 && d1.rate_mps > 0.0) {
+    if (previous.rate_mps < 0.0 && d1.rate_mps > 0.0 && t1_s > t_start) {
       // The distance turned from closing to opening inside the step: its minimum is interior.
       std::uintmax_t iterations = kTimeBrentIterations;
       const auto [t_min, d_min] = boost::math::tools::brent_find_minima(
-          [&](double t) { return Distance(c, pose_at(t)).signed_distance_m; }, t0_s, t1_s, kTimeBrentBits, iterations);
+          [&](double t) { return Distance(c, pose_at(t)).signed_distance_m; }, t_start, t1_s, kTimeBrentBits,
+          iterations);
       if (d_min < d_low) {
         Offer(c, t_min, Distance(c, pose_at(t_min)));
         t_low = t_min;
@@ -95,7 +113,7 @@ std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const Po
     }
     last_[c] = {true, t1_s, d1.signed_distance_m, d1.rate_mps};
     if (d_low <= options_.contact_margin_m) {
-      const std::optional<Contact> contact = LocateContact(c, t0_s, t_low, pose_at);
+      const std::optional<Contact> contact = LocateContact(c, t_start, t_low, pose_at);
       if (contact && (!earliest || contact->t_s < earliest->t_s)) earliest = contact;
     }
   }
@@ -105,12 +123,10 @@ std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const Po
 std::optional<Contact> ClearanceTracker::LocateContact(std::size_t component, double t0_s, double t_hit_s,
                                                        const PoseAt& pose_at) const {
   const double margin = options_.contact_margin_m;
+  // Already within the margin where it starts to count: the contact is there.
   const StorePose pose0 = pose_at(t0_s);
-  // If the component only started to count inside the step, or already touched at its start, the
-  // contact is at the start.
-  if (!Counts(component, t0_s, pose0) || Distance(component, pose0).signed_distance_m <= margin) {
-    const double t = Counts(component, t0_s, pose0) ? t0_s : t_hit_s;
-    return Contact{component, t, Distance(component, pose_at(t)).p_A_on_store};
+  if (Distance(component, pose0).signed_distance_m <= margin) {
+    return Contact{component, t0_s, Distance(component, pose0).p_A_on_store};
   }
   double lo = t0_s, hi = t_hit_s;
   for (int i = 0; i < kContactBisections && hi - lo > 1e-14; ++i) {

@@ -75,6 +75,7 @@ class ClearanceTracker {
   bool Counts(std::size_t component, double t_s, const StorePose& pose) const;
   StoreSurfaceDistance Distance(std::size_t component, const StorePose& pose) const;
   void Offer(std::size_t component, double t_s, const StoreSurfaceDistance& d);
+  /// First time in [t0_s, t_hit_s] the distance reaches the margin; the component counts from t0_s.
   std::optional<Contact> LocateContact(std::size_t component, double t0_s, double t_hit_s, const PoseAt& pose_at) const;
 
   const AirframeClearanceModel& model_;

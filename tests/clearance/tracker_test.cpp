@@ -84,7 +84,9 @@ TEST(ClearanceTracker, CarryingComponentIsExcludedUntilTheEndOfStroke) {
   tracker.SetStrokeEnded(0.2);
   EXPECT_FALSE(tracker.Step(0.05, 0.3, motion));
   ASSERT_TRUE(tracker.Minima()[0].evaluated);
-  EXPECT_NEAR(tracker.Minima()[0].distance_m, 0.2 + 0.3 - kRadius, 1e-9);
+  // It counts from the end of the stroke, inside the step: the minimum is there.
+  EXPECT_NEAR(tracker.Minima()[0].distance_m, 0.2 + 0.2 - kRadius, 1e-9);
+  EXPECT_NEAR(tracker.Minima()[0].t_s, 0.2, 1e-12);
   const ClearanceSample sample = tracker.Sample(0.3, motion(0.3));
   EXPECT_EQ(sample.nearest_component, 0);
   EXPECT_NEAR(sample.miss_distance_m, 0.2 + 0.3 - kRadius, 1e-9);
@@ -93,15 +95,18 @@ TEST(ClearanceTracker, CarryingComponentIsExcludedUntilTheEndOfStroke) {
 TEST(ClearanceTracker, TravelRuleCountsFromTheGivenTravel) {
   const AirframeClearanceModel model = PlaneAndSphere(true);
   ClearanceOptions options;
-  options.stroke_exclusion = {StrokeExclusion::Rule::kTravel, 0.1};
+  options.stroke_exclusion = {StrokeExclusion::Rule::kTravel, 0.15};
   const Parabola motion{0.2, -1.0, 0.0};  // moves up (away, -zeta) at 1 m/s
   // Travel measured upwards here (the "ejector" pushes away from the plane).
   ClearanceTracker tracker(model, options, motion(0.0).p_AO_A, -Vec3::UnitZ());
   EXPECT_FALSE(tracker.Start(0.0, motion(0.0)));
   EXPECT_FALSE(tracker.Step(0.0, 0.09, motion));
   EXPECT_FALSE(tracker.Minima()[0].evaluated);
-  EXPECT_FALSE(tracker.Step(0.09, 0.11, motion));
-  EXPECT_TRUE(tracker.Minima()[0].evaluated);
+  EXPECT_FALSE(tracker.Step(0.09, 0.2, motion));
+  ASSERT_TRUE(tracker.Minima()[0].evaluated);
+  // From 0.15 m of travel (t = 0.15) on: the distance there, H - R = 0.2 + 0.15 - 0.3.
+  EXPECT_NEAR(tracker.Minima()[0].distance_m, 0.05, 1e-9);
+  EXPECT_NEAR(tracker.Minima()[0].t_s, 0.15, 1e-12);
 }
 
 }  // namespace

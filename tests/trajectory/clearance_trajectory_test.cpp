@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/common/units.hpp"
+#include "engine/geometry/wing_geometry.hpp"
 #include "engine/config/config_reader.hpp"
 #include "engine/config/json_file.hpp"
 #include "engine/trajectory/simulate.hpp"
@@ -33,6 +34,16 @@ config::Configuration Parse(const json& document) {
   return config;
 }
 
+/// Gap between the pylon's tip and the released store's top at carriage (the configs round the
+/// store's position to 1e-3 ft; the pylon tip follows from the wing thickness).
+double CarriageGapToPylonTip(const config::Configuration& config) {
+  const auto& airframe = config.airframe;
+  const geometry::PylonOutline pylon = geometry::MakePylonOutline(airframe.pylons.at(0), &*airframe.wing, 0.0);
+  const auto& store = airframe.stores.at(0);
+  const double radius = geometry::BodyProfile(airframe.shapes.at(airframe.store_types.at(store.type).shape).profile).MaxRadius();
+  return (store.placement.p_A_nose_A.z() - radius) - pylon.tip_zeta_m;
+}
+
 TrajectoryResult Fly(const config::Configuration& config, StoreCase store_case) {
   const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, AirframeFlowOptionsFor(config));
   TrajectoryWorkspace workspace;
@@ -54,7 +65,7 @@ TEST(ClearanceTrajectory, StoreThrownUpIntoItsPylonCollidesAtTheBallisticTime) {
   ASSERT_EQ(r.status, TrajectoryStatus::kCollision) << r.message;
   ASSERT_TRUE(r.clearance.collision);
   EXPECT_EQ(r.clearance.collision_component, "P1");
-  const double g = units::kStandardGravity_mps2, gap = 0.625 * kFoot;
+  const double g = units::kStandardGravity_mps2, gap = CarriageGapToPylonTip(config) + 0.625 * kFoot;
   const double t_contact = (up - std::sqrt(up * up - 2.0 * g * gap)) / g;
   EXPECT_NEAR(r.clearance.collision_t_s, t_contact, 1e-6);
   EXPECT_NEAR(r.t_end_s, t_contact, 1e-6);
@@ -95,6 +106,78 @@ TEST(ClearanceTrajectory, NormalReleaseClearsWithItsMinimumAtTheStart) {
   // The bundled criteria (1 inch miss, 2 ft below by 0.5 s, attitude and rate limits) hold.
   EXPECT_TRUE(c.verdict.safe) << c.verdict.first_failed;
   EXPECT_EQ(c.verdict.outcomes.size(), 6u);
+}
+
+/// Store Sc without fins in near vacuum, level flight: a ballistic body under its pylon.
+json BallisticUnfinned() {
+  json document = Bundled("single_sc_unfinned.json");
+  document["flight"]["density"] = 1e-15;
+  document["flight"]["alpha_deg"] = 0.0;
+  return document;
+}
+
+TEST(ClearanceTrajectory, MinimumBetweenStepsDoesNotDependOnTheOutputInterval) {
+  // Thrown up at 1.5 m/s from one radius below carriage, the store's top stops short of the flat
+  // pylon tip at the apex, t = v/g, with the gap 0.625 ft - v^2/(2 g): an interior minimum that
+  // no output time needs to hit.
+  const double up = 1.5, g = units::kStandardGravity_mps2;
+  const double gap = CarriageGapToPylonTip(Parse(BallisticUnfinned())) + 0.625 * kFoot;
+  const double t_apex = up / g, d_apex = gap - up * up / (2.0 * g);
+  for (double interval : {0.01, 0.037, 0.25}) {
+    json document = BallisticUnfinned();
+    document["trajectory"]["output_interval_s"] = interval;
+    document["trajectory"]["end_time_s"] = 0.5;
+    const config::Configuration config = Parse(document);
+    StoreCase store_case = MakeStoreCase(config);
+    store_case.initial_state.v_AO_A = -up * store_case.ejector_direction_A;
+    const TrajectoryResult r = Fly(config, store_case);
+    ASSERT_EQ(r.status, TrajectoryStatus::kReachedEndTime) << r.message;
+    EXPECT_EQ(r.clearance.nearest_component, "P1");
+    EXPECT_NEAR(r.clearance.min_distance_m, d_apex, 1e-6) << "output interval " << interval;
+    EXPECT_NEAR(r.clearance.t_min_s, t_apex, 1e-4) << "output interval " << interval;
+  }
+}
+
+TEST(ClearanceTrajectory, CarryingPylonIsExcludedDuringTheEjectorStroke) {
+  // Released from carriage itself (no initial drop): the store's top touches its pylon's tip at
+  // t = 0. Two ejector feet push it clear over a 0.3 ft stroke; the pylon counts after that.
+  json document = BallisticUnfinned();
+  document["release"]["initial_drop"] = 0.0;
+  document["release"]["ejection_velocity"] = 0.0;
+  document["release"]["ejectors"] = json::parse(R"([
+      {"x_aft_of_nose": 3.0, "stroke": 0.3, "force": 2000.0},
+      {"x_aft_of_nose": 5.0, "stroke": 0.3, "force": 2000.0}])");
+  document["trajectory"]["end_time_s"] = 0.3;
+  {
+    const config::Configuration config = Parse(document);
+    const TrajectoryResult r = Fly(config, MakeStoreCase(config));
+    ASSERT_EQ(r.status, TrajectoryStatus::kReachedEndTime) << r.message;
+    ASSERT_TRUE(r.end_of_stroke.reached);
+    const auto& pylon = r.clearance.components.at(2);
+    ASSERT_EQ(pylon.name, "P1");
+    EXPECT_TRUE(pylon.evaluated);
+    // First counted at the end of the stroke, when the top is the stroke below the tip.
+    EXPECT_NEAR(pylon.t_s, r.end_of_stroke.t_s, 1e-12);
+    EXPECT_NEAR(pylon.min_distance_m, CarriageGapToPylonTip(config) + 0.3 * kFoot, 1e-6);
+  }
+  {
+    // The travel rule: the pylon counts once the store has moved 0.1 ft.
+    document["clearance"] = json::parse(R"({"stroke_exclusion": {"rule": "travel", "travel": 0.1}})");
+    const config::Configuration config = Parse(document);
+    const TrajectoryResult r = Fly(config, MakeStoreCase(config));
+    ASSERT_EQ(r.status, TrajectoryStatus::kReachedEndTime) << r.message;
+    EXPECT_NEAR(r.clearance.components.at(2).min_distance_m, CarriageGapToPylonTip(config) + 0.1 * kFoot, 1e-6);
+    EXPECT_LT(r.clearance.components.at(2).t_s, r.end_of_stroke.t_s);
+  }
+  {
+    // Without the exclusion the store is in contact with its pylon at release.
+    document["clearance"] = json::parse(R"({"stroke_exclusion": {"rule": "none"}})");
+    const config::Configuration config = Parse(document);
+    const TrajectoryResult r = Fly(config, MakeStoreCase(config));
+    ASSERT_EQ(r.status, TrajectoryStatus::kCollision);
+    EXPECT_EQ(r.clearance.collision_component, "P1");
+    EXPECT_EQ(r.clearance.collision_t_s, 0.0);
+  }
 }
 
 }  // namespace
