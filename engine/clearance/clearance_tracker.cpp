@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include <boost/container/small_vector.hpp>
 #include <boost/math/tools/minima.hpp>
 
 namespace storesep::clearance {
@@ -138,7 +139,7 @@ std::optional<Contact> ClearanceTracker::LocateContact(std::size_t component, do
 
 ClearanceSample ClearanceTracker::Sample(double t_s, const StorePose& pose) const {
   const auto& components = model_.Components();
-  std::vector<std::pair<double, std::size_t>> order;
+  boost::container::small_vector<std::pair<double, std::size_t>, 16> order;
   for (std::size_t c = 0; c < components.size(); ++c) {
     if (Counts(c, t_s, pose)) order.push_back({model_.Store().LowerBound(components[c].surface->Bounds(), pose), c});
   }

@@ -2,7 +2,10 @@
 // Closed triangle meshes (aircraft frame A, SI units) of the wing and pylons from the same
 // descriptions the flow model uses (engine/geometry/wing_geometry.hpp): each section's upper and
 // lower surfaces from its thickness envelope about the chord line, lofted between spanwise
-// stations and capped at the ends.
+// stations and capped at the ends. Thickness is laid off normal to the wing's reference plane
+// (along ζ for the wing, η for a pylon), not to a dihedral panel: the difference is of order
+// t (1 - cos Γ). Between sections the surface is the loft's triangles (chord error below
+// 1e-4 c with the default 33 cosine-spaced points per side).
 
 #include <utility>
 #include <vector>

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include <boost/container/small_vector.hpp>
 #include <boost/math/tools/minima.hpp>
 
 #include "engine/clearance/body_of_revolution_surface.hpp"
@@ -143,7 +144,8 @@ StoreSurfaceDistance StoreSurface::DistanceTo(const ClearanceSurface& surface, c
     std::size_t index;
     SurfacePoint center_hit;
   };
-  std::vector<StationBound> order(n);
+  // On the stack for the usual station counts: no allocation per integrator step.
+  boost::container::small_vector<StationBound, 48> order(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 center_A = pose.p_AO_A + stations[i] * aft_A + nose_x_B_ * pose.R_AB.col(0);
     const SurfacePoint hit = surface.Closest(center_A);

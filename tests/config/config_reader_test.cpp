@@ -206,3 +206,39 @@ TEST(ConfigErrors, PylonOutsideTheWingAndWrongMountKeys) {
 
 }  // namespace
 }  // namespace storesep::config
+
+namespace storesep::config {
+namespace {
+
+TEST(ClearanceConfig, LengthsAreInTheFileUnitsAndAnglesInDegrees) {
+  Diagnostics diagnostics;
+  const Configuration config = ParseConfiguration(ReadBundled("single_sc_finned.json"), diagnostics);
+  ASSERT_TRUE(diagnostics.Empty());
+  const auto& c = config.clearance;
+  EXPECT_DOUBLE_EQ(c.model.fin_thickness_m, 0.02 * 0.3048);
+  EXPECT_EQ(c.stroke_exclusion.rule, clearance::StrokeExclusion::Rule::kUntilEndOfStroke);
+  ASSERT_TRUE(c.criteria.min_miss_distance_m && c.criteria.min_vertical_displacement_m);
+  EXPECT_DOUBLE_EQ(*c.criteria.min_miss_distance_m, 0.0833 * 0.3048);
+  EXPECT_DOUBLE_EQ(*c.criteria.min_vertical_displacement_m, 2.0 * 0.3048);
+  EXPECT_DOUBLE_EQ(*c.criteria.vertical_displacement_by_s, 0.5);
+  EXPECT_NEAR(*c.criteria.max_abs_pitch_rad, 30.0 * units::kRadiansPerDegree, 1e-15);
+  EXPECT_NEAR(*c.criteria.max_abs_pitch_rate_radps, 200.0 * units::kRadiansPerDegree, 1e-15);
+  // Absent: the defaults.
+  const Configuration plain = ParseConfiguration(ReadBundled("single_sc_unfinned.json"), diagnostics);
+  EXPECT_EQ(plain.clearance.contact_margin_m, 0.0);
+  EXPECT_TRUE(plain.clearance.criteria.no_collision);
+  EXPECT_FALSE(plain.clearance.criteria.min_miss_distance_m);
+}
+
+TEST(ClearanceConfig, ErrorsNameThePointerAndTheRule) {
+  json document = ReadBundled("single_sc_finned.json");
+  document["clearance"]["stroke_exclusion"] = json::parse(R"({"rule": "end_of_stroke", "travel": 0.5})");
+  document["clearance"]["criteria"].erase("max_abs_pitch_deg");
+  document["clearance"]["criteria"].erase("max_abs_yaw_deg");
+  EXPECT_THAT(ErrorsOf(document),
+              ElementsAre("x.json: /clearance/stroke_exclusion/travel = 0.5: is only used with \"rule\": \"travel\"",
+                          "x.json: /clearance/criteria/attitude_window = 10.0: needs \"max_abs_pitch_deg\" or \"max_abs_yaw_deg\""));
+}
+
+}  // namespace
+}  // namespace storesep::config
