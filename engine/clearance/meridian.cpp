@@ -109,15 +109,17 @@ MeridianPoint Meridian::Closest(double s_m, double rho_m) const {
       best_interval = i;
     }
   };
-  // Nose and base discs (absent when the radius there is zero).
+  // Nose and base discs (absent when the radius there is zero): exact, unlike curved chords.
+  SegmentHit disc{std::numeric_limits<double>::infinity(), 0.0, 0.0, 0.0};
   if (r_.front() > 0.0) {
     const SegmentHit hit = ClosestOnSegment(0.0, 0.0, 0.0, r_.front(), s_m, rho_m);
-    if (hit.distance_squared < best.distance_squared) best = hit;
+    if (hit.distance_squared < disc.distance_squared) disc = hit;
   }
   if (r_.back() > 0.0) {
     const SegmentHit hit = ClosestOnSegment(length_m_, 0.0, length_m_, r_.back(), s_m, rho_m);
-    if (hit.distance_squared < best.distance_squared) best = hit;
+    if (hit.distance_squared < disc.distance_squared) disc = hit;
   }
+  best = disc;
   // The profile is a graph over s, so an interval farther than the best in s alone cannot win:
   // start at the interval containing s and walk outwards while that bound allows.
   const auto it = std::upper_bound(s_.begin(), s_.end(), s_m);
@@ -137,11 +139,11 @@ MeridianPoint Meridian::Closest(double s_m, double rho_m) const {
   double sc = best.s, rc = best.r;
   double distance = std::sqrt(best.distance_squared);
   if (best_interval < n && curved_[best_interval]) {
-    // Minimise the distance to the profile itself over the interval and its neighbours (Brent;
-    // projection steps diverge once the point is farther than the radius of curvature). Kept
-    // only if it improves on the chord.
-    // The polyline lies within the chord tolerance of r(s), so the curve's nearest point lies in an
-    // interval whose chord is within twice the tolerance of the best one: bracket all of those.
+    // A chord of a curved piece is not on the surface (it cuts inside a convex profile), so the
+    // answer comes from the profile itself: Brent's method over every interval whose chord is
+    // within twice the chord tolerance of the best (the curve's nearest point lies in one of
+    // them); projection steps would diverge once the point is farther than the radius of
+    // curvature. The bracket's ends are profile points too, and the discs stay exact.
     const double reach = std::sqrt(best.distance_squared) + 2.0 * chord_tolerance_m_;
     const auto within_reach = [&](std::size_t i) {
       return ClosestOnSegment(s_[i], r_[i], s_[i + 1], r_[i + 1], s_m, rho_m).distance_squared <= reach * reach;
@@ -150,20 +152,25 @@ MeridianPoint Meridian::Closest(double s_m, double rho_m) const {
     while (first > 0 && within_reach(first - 1)) --first;
     while (last + 2 < n && within_reach(last + 1)) ++last;
     const double lo = s_[first], hi = s_[last + 1];
+    const auto squared_distance_at = [&](double trial) {
+      const double dr = profile_->Radius(trial) - rho_m, ds = trial - s_m;
+      return ds * ds + dr * dr;
+    };
     std::uintmax_t iterations = 60;
-    const double s = boost::math::tools::brent_find_minima(
-                         [&](double trial) {
-                           const double dr = profile_->Radius(trial) - rho_m, ds = trial - s_m;
-                           return ds * ds + dr * dr;
-                         },
-                         lo, hi, 26, iterations)
-                         .first;
-    const double r = profile_->Radius(s);
-    const double d = std::hypot(s - s_m, r - rho_m);
-    if (d < distance) {
-      distance = d;
-      sc = s;
-      rc = r;
+    auto [s, f] = boost::math::tools::brent_find_minima(squared_distance_at, lo, hi, 26, iterations);
+    for (std::size_t end : {first, last + 1}) {
+      if (const double f_end = (s_[end] - s_m) * (s_[end] - s_m) + (r_[end] - rho_m) * (r_[end] - rho_m); f_end < f) {
+        s = s_[end];
+        f = f_end;
+      }
+    }
+    sc = s;
+    rc = profile_->Radius(s);
+    distance = std::sqrt(f);
+    if (disc.distance_squared < f) {
+      sc = disc.s;
+      rc = disc.r;
+      distance = std::sqrt(disc.distance_squared);
     }
   }
   return {Contains(s_m, rho_m) ? -distance : distance, sc, rc};

@@ -38,9 +38,7 @@ TEST(BodyOfRevolutionDistance, PointToSphereIsDistanceToCenterMinusRadius) {
     for (double range : {0.05, 0.3, 0.41, 1.0, 7.0}) {
       const Vec3 p = center + range * direction.normalized();
       const SurfacePoint hit = sphere.Closest(p);
-      // Outside, exact to rounding; inside (a penetration depth, where every surface point is
-      // nearly as far) to the meridian polyline's chord tolerance.
-      const double tolerance = range > R ? 1e-9 : 3e-5;
+      const double tolerance = 1e-9;
       EXPECT_NEAR(hit.signed_distance_m, range - R, tolerance) << direction.transpose() << " at " << range;
       EXPECT_NEAR((hit.p_A - center).norm(), R, tolerance);
     }
