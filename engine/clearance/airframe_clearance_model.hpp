@@ -5,6 +5,10 @@
 //
 // Thread safety: immutable after construction; concurrent queries are safe. Build it once per
 // configuration and share it between trajectories.
+//
+// No FCL: Debian's libfcl-dev pulls in libccd and liboctomap and would need the bodies of
+// revolution tessellated; distance to a body of revolution is exact and cheap in its meridian
+// half-plane, and the lifting surfaces need only a small box tree over their lofted meshes.
 
 #include <memory>
 #include <string>

@@ -63,6 +63,16 @@ std::optional<Contact> ClearanceTracker::Start(double t_s, const StorePose& pose
 std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const PoseAt& pose_at) {
   const StorePose pose1 = pose_at(t1_s);
   std::optional<Contact> earliest;
+  // Distances found in this step count only up to a contact inside it: held until the step is done.
+  struct Found {
+    std::size_t component;
+    double t_s;
+    StoreSurfaceDistance distance;
+  };
+  boost::container::small_vector<Found, 32> found;
+  const auto offer = [&](std::size_t component, double t_s, const StoreSurfaceDistance& d) {
+    found.push_back({component, t_s, d});
+  };
   const auto& components = model_.Components();
   for (std::size_t c = 0; c < components.size(); ++c) {
     LastEvaluation previous = last_[c];
@@ -88,12 +98,12 @@ std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const Po
 
     const StoreSurfaceDistance d1 = Distance(c, pose1);
     double t_low = t1_s, d_low = d1.signed_distance_m;
-    Offer(c, t1_s, d1);
+    offer(c, t1_s, d1);
     if (!same_start) {
       // Not evaluated at the start (skipped, or only counting from there): its rate there tells
       // whether the minimum may be inside.
       const StoreSurfaceDistance d0 = Distance(c, pose_at(t_start));
-      Offer(c, t_start, d0);
+      offer(c, t_start, d0);
       previous = {true, t_start, d0.signed_distance_m, d0.rate_mps};
       if (d0.signed_distance_m < d_low) {
         t_low = t_start;
@@ -107,7 +117,7 @@ std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const Po
           [&](double t) { return Distance(c, pose_at(t)).signed_distance_m; }, t_start, t1_s, kTimeBrentBits,
           iterations);
       if (d_min < d_low) {
-        Offer(c, t_min, Distance(c, pose_at(t_min)));
+        offer(c, t_min, Distance(c, pose_at(t_min)));
         t_low = t_min;
         d_low = d_min;
       }
@@ -116,6 +126,17 @@ std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const Po
     if (d_low <= options_.contact_margin_m) {
       const std::optional<Contact> contact = LocateContact(c, t_start, t_low, pose_at);
       if (contact && (!earliest || contact->t_s < earliest->t_s)) earliest = contact;
+    }
+  }
+  const double t_last = earliest ? earliest->t_s : t1_s;
+  for (const Found& f : found) {
+    if (f.t_s <= t_last) Offer(f.component, f.t_s, f.distance);
+  }
+  if (earliest) {
+    // The trajectory ends at the contact: every counting component's distance there is its last.
+    const StorePose pose_contact = pose_at(t_last);
+    for (std::size_t c = 0; c < components.size(); ++c) {
+      if (Counts(c, t_last, pose_contact)) Offer(c, t_last, Distance(c, pose_contact));
     }
   }
   return earliest;

@@ -72,8 +72,12 @@ TEST(ClearanceTrajectory, StoreThrownUpIntoItsPylonCollidesAtTheBallisticTime) {
   EXPECT_NE(r.message.find("P1"), std::string::npos);
   EXPECT_FALSE(r.clearance.verdict.safe);
   EXPECT_EQ(r.clearance.verdict.first_failed, "no_collision");
-  // The history stops at the contact.
+  // The history and the minima stop at the contact: the pylon's minimum is the contact itself.
   EXPECT_LE(r.history.t_s.back(), t_contact);
+  EXPECT_EQ(r.clearance.nearest_component, "P1");
+  EXPECT_NEAR(r.clearance.min_distance_m, 0.0, 1e-9);
+  EXPECT_NEAR(r.clearance.t_min_s, t_contact, 1e-6);
+  for (const auto& component : r.clearance.components) EXPECT_LE(component.t_s, r.clearance.collision_t_s) << component.name;
 }
 
 TEST(ClearanceTrajectory, NormalReleaseClearsWithItsMinimumAtTheStart) {
