@@ -63,6 +63,7 @@ SeparationVerdict EvaluateSeparationCriteria(const SeparationCriteria& criteria,
     if (!limit) return;
     double worst = 0.0, t_worst = 0.0;
     for (const auto& s : in.samples) {
+      if (criteria.evaluate_until_s && s.t_s > *criteria.evaluate_until_s + 1e-12) break;
       if (criteria.attitude_window_m && !(s.miss_distance_m < *criteria.attitude_window_m)) continue;
       if (std::abs(s.*member) > worst) {
         worst = std::abs(s.*member);
@@ -76,9 +77,11 @@ SeparationVerdict EvaluateSeparationCriteria(const SeparationCriteria& criteria,
   };
   attitude("max_abs_pitch", criteria.max_abs_pitch_rad, &CriteriaSample::dtheta_rad);
   attitude("max_abs_yaw", criteria.max_abs_yaw_rad, &CriteriaSample::dpsi_rad);
+  attitude("max_abs_roll", criteria.max_abs_roll_rad, &CriteriaSample::dphi_rad);
   if (criteria.max_abs_pitch_rate_radps) {
     double worst = 0.0, t_worst = 0.0;
     for (const auto& s : in.samples) {
+      if (criteria.evaluate_until_s && s.t_s > *criteria.evaluate_until_s + 1e-12) break;
       if (std::abs(s.q_radps) > worst) {
         worst = std::abs(s.q_radps);
         t_worst = s.t_s;

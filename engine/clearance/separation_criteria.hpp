@@ -4,7 +4,8 @@
 // summary and a sweep's per-run table use the same rules.
 //
 // From the sweep layer: fill SeparationCriteria from the study's criteria (every member is
-// optional; an absent one is not evaluated), build CriteriaInputs from a run's TrajectoryResult
+// optional; an absent one is not evaluated; sweep::CriteriaSpec maps member for member, with its
+// lengths converted to metres and angles to radians), build CriteriaInputs from a run's TrajectoryResult
 // (trajectory::CriteriaInputsFor in engine/trajectory/trajectory_clearance.hpp does it) and call
 // EvaluateSeparationCriteria. It is a pure function: thread-safe.
 
@@ -28,9 +29,13 @@ struct SeparationCriteria {
   /// the trajectory if absent).
   std::optional<double> max_abs_pitch_rad;
   std::optional<double> max_abs_yaw_rad;
+  std::optional<double> max_abs_roll_rad;
   std::optional<double> attitude_window_m;
   /// No tumbling: |pitch rate| bound over the trajectory.
   std::optional<double> max_abs_pitch_rate_radps;
+  /// Attitude and pitch-rate criteria look at samples up to this time only (all if absent); the
+  /// miss-distance and collision criteria always cover the whole trajectory.
+  std::optional<double> evaluate_until_s;
 };
 
 /// One output sample of a trajectory, as the criteria need it.
@@ -39,6 +44,7 @@ struct CriteriaSample {
   double dzeta_m;        ///< CG displacement from carriage, positive down (aircraft frame ζ)
   double dtheta_rad;     ///< pitch change from carriage, positive nose up
   double dpsi_rad;       ///< yaw change, positive nose right
+  double dphi_rad;       ///< roll change, positive right wing down
   double q_radps;        ///< body pitch rate
   double miss_distance_m;
 };
@@ -55,7 +61,9 @@ struct CriteriaInputs {
 };
 
 struct CriterionOutcome {
-  std::string name;  ///< "no_collision", "min_miss_distance", "vertical_displacement", "max_abs_pitch", "max_abs_yaw", "max_abs_pitch_rate"
+  /// "no_collision", "min_miss_distance", "vertical_displacement", "max_abs_pitch", "max_abs_yaw",
+  /// "max_abs_roll", "max_abs_pitch_rate"
+  std::string name;
   bool passed = true;
   std::string detail;  ///< the value found against the limit (lengths in m, angles in deg, for people)
 };

@@ -18,11 +18,13 @@ clearance::SeparationCriteria ReadSeparationCriteria(ObjectReader& in) {
   }
   criteria.max_abs_pitch_rad = in.OptionalNumber("max_abs_pitch_deg", R{0.0, {}, {}, 180.0}, D::kAngleDeg);
   criteria.max_abs_yaw_rad = in.OptionalNumber("max_abs_yaw_deg", R{0.0, {}, {}, 180.0}, D::kAngleDeg);
+  criteria.max_abs_roll_rad = in.OptionalNumber("max_abs_roll_deg", R{0.0, {}, {}, 180.0}, D::kAngleDeg);
   criteria.attitude_window_m = in.OptionalNumber("attitude_window", R::Positive(), D::kLength);
-  if (criteria.attitude_window_m && !criteria.max_abs_pitch_rad && !criteria.max_abs_yaw_rad) {
-    in.Fail("attitude_window", "needs \"max_abs_pitch_deg\" or \"max_abs_yaw_deg\"");
+  if (criteria.attitude_window_m && !criteria.max_abs_pitch_rad && !criteria.max_abs_yaw_rad && !criteria.max_abs_roll_rad) {
+    in.Fail("attitude_window", "needs \"max_abs_pitch_deg\", \"max_abs_yaw_deg\" or \"max_abs_roll_deg\"");
   }
   criteria.max_abs_pitch_rate_radps = in.OptionalNumber("max_abs_pitch_rate_deg_s", R::Positive(), D::kAngleDeg);
+  criteria.evaluate_until_s = in.OptionalNumber("evaluate_until_s", R::Positive());
   return criteria;
 }
 

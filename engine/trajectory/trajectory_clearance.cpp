@@ -55,13 +55,15 @@ clearance::CriteriaInputs CriteriaInputsFor(const TrajectoryResult& result) {
   const Channel* dzeta = h.Find("dzeta_m");
   const Channel* dtheta = h.Find("dtheta_deg");
   const Channel* dpsi = h.Find("dpsi_deg");
+  const Channel* dphi = h.Find("dphi_deg");
   const Channel* q = h.Find("q_degps");
   const Channel* miss = h.Find("miss_distance_m");
-  if (!dzeta || !dtheta || !dpsi || !q || !miss) return in;
+  if (!dzeta || !dtheta || !dpsi || !dphi || !q || !miss) return in;
   using units::DegreesToRadians;
   for (std::size_t i = 0; i < h.t_s.size(); ++i) {
     in.samples.push_back({h.t_s[i], dzeta->values[i], DegreesToRadians(dtheta->values[i]),
-                          DegreesToRadians(dpsi->values[i]), DegreesToRadians(q->values[i]), miss->values[i]});
+                          DegreesToRadians(dpsi->values[i]), DegreesToRadians(dphi->values[i]),
+                          DegreesToRadians(q->values[i]), miss->values[i]});
   }
   return in;
 }

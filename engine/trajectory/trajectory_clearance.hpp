@@ -21,7 +21,7 @@ ClearanceSummary SummarizeClearance(const clearance::ClearanceTracker& tracker,
                                     const std::optional<clearance::Contact>& contact);
 
 /// The criteria's view of a result: exact minimum and contact from its clearance summary, the
-/// output samples from its history channels (dzeta_m, dtheta_deg, dpsi_deg, q_degps,
+/// output samples from its history channels (dzeta_m, dtheta_deg, dpsi_deg, dphi_deg, q_degps,
 /// miss_distance_m).
 clearance::CriteriaInputs CriteriaInputsFor(const TrajectoryResult& result);
 

@@ -16,7 +16,8 @@ CriteriaInputs Falling() {
   for (int i = 0; i <= 10; ++i) {
     const double t = 0.1 * i;
     // dzeta = 5 t^2, pitch 0.2 t rad, yaw -0.05 t, q 0.2 rad/s; miss distance grows 0.08 + 5 t^2.
-    in.samples.push_back({t, 5.0 * t * t, 0.2 * t, -0.05 * t, 0.2, 0.08 + 5.0 * t * t});
+    // Roll 0.5 t rad.
+    in.samples.push_back({t, 5.0 * t * t, 0.2 * t, -0.05 * t, 0.5 * t, 0.2, 0.08 + 5.0 * t * t});
   }
   return in;
 }
@@ -72,6 +73,14 @@ TEST(SeparationCriteria, AttitudeLimitsApplyOnlyWithinTheWindow) {
   criteria.max_abs_pitch_rad = 0.1;  // 0.2 t exceeds it after t = 0.5
   EXPECT_EQ(EvaluateSeparationCriteria(criteria, Falling()).first_failed, "max_abs_pitch");
   criteria.attitude_window_m = 1.0;  // miss distance < 1 m until t = 0.42
+  EXPECT_TRUE(EvaluateSeparationCriteria(criteria, Falling()).safe);
+}
+
+TEST(SeparationCriteria, RollLimitAndEvaluationEnd) {
+  SeparationCriteria criteria;
+  criteria.max_abs_roll_rad = 0.3;  // 0.5 t exceeds it after t = 0.6
+  EXPECT_EQ(EvaluateSeparationCriteria(criteria, Falling()).first_failed, "max_abs_roll");
+  criteria.evaluate_until_s = 0.55;
   EXPECT_TRUE(EvaluateSeparationCriteria(criteria, Falling()).safe);
 }
 

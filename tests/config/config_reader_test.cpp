@@ -237,7 +237,8 @@ TEST(ClearanceConfig, ErrorsNameThePointerAndTheRule) {
   document["clearance"]["criteria"].erase("max_abs_yaw_deg");
   EXPECT_THAT(ErrorsOf(document),
               ElementsAre("x.json: /clearance/stroke_exclusion/travel = 0.5: is only used with \"rule\": \"travel\"",
-                          "x.json: /clearance/criteria/attitude_window = 10.0: needs \"max_abs_pitch_deg\" or \"max_abs_yaw_deg\""));
+                          "x.json: /clearance/criteria/attitude_window = 10.0: needs \"max_abs_pitch_deg\", \"max_abs_yaw_deg\" or "
+                          "\"max_abs_roll_deg\""));
 }
 
 }  // namespace
