@@ -14,6 +14,7 @@
 #include "engine/config/config_reader.hpp"
 #include "engine/config/json_file.hpp"
 #include "engine/trajectory/simulate.hpp"
+#include "engine/trajectory/trajectory_clearance.hpp"
 
 namespace storesep::trajectory {
 namespace {
@@ -182,6 +183,27 @@ TEST(ClearanceTrajectory, CarryingPylonIsExcludedDuringTheEjectorStroke) {
     EXPECT_EQ(r.clearance.collision_component, "P1");
     EXPECT_EQ(r.clearance.collision_t_s, 0.0);
   }
+}
+
+TEST(ClearanceTrajectory, TerNeighboursAreBodiesOfRevolutionAndTheRackCarries) {
+  // At carriage the bottom store S1 and the inboard store S2 (same shape, parallel axes, noses at
+  // the same station) are two cylinders side by side: their gap is the axis distance less two
+  // radii.
+  const config::Configuration config = Parse(Bundled("ter_sc.json"));
+  const StoreCase store_case = MakeStoreCase(config);
+  const auto& model = *store_case.clearance_model;
+  const auto& stores = config.airframe.stores;
+  const double axis_distance = (stores.at(0).placement.p_A_nose_A - stores.at(1).placement.p_A_nose_A).norm();
+  const double radius = 0.625 * kFoot;
+  const std::size_t s2 = model.Find("S2");
+  ASSERT_LT(s2, model.Components().size());
+  const double d = model.Store().DistanceTo(*model.Components()[s2].surface, PoseOf(store_case.carriage_state)).signed_distance_m;
+  EXPECT_NEAR(d, axis_distance - 2.0 * radius, 1e-9);
+  EXPECT_NEAR(d, 0.0979 * kFoot, 0.0005 * kFoot);  // configs/README.md: 1.348 ft between centres
+  // The ejector stroke exclusion applies to the rack and to the pylon it hangs from.
+  std::vector<std::string> carrying;
+  for (std::size_t c : model.CarryingComponents()) carrying.push_back(model.Components()[c].name);
+  EXPECT_EQ(carrying, (std::vector<std::string>{"TER1", "P1"}));
 }
 
 }  // namespace
