@@ -19,7 +19,9 @@ RUNS = {
     "end_of_stroke_t_s": ("f", "s"), "end_of_stroke_w_mps": ("f", "m/s"), "end_of_stroke_q_radps": ("f", "rad/s"),
     "max_abs_dtheta_rad": ("f", "rad"), "max_abs_dpsi_rad": ("f", "rad"), "max_abs_dphi_rad": ("f", "rad"),
     "max_abs_q_radps": ("f", "rad/s"), "max_abs_r_radps": ("f", "rad/s"), "time_valid_length": ("i", "1"),
-    "miss_distance_m": ("f", "m"), "miss_component": ("s", ""), "verdict": ("s", ""),
+    "miss_distance_m": ("f", "m"), "miss_t_s": ("f", "s"), "miss_component": ("s", ""),
+    "collision_component": ("s", ""), "collision_t_s": ("f", "s"), "verdict": ("s", ""),
+    "first_failed_criterion": ("s", ""),
 }
 FLOWS = {"mach": ("f", "1"), "alpha_deg": ("f", "deg"), "released_store": ("s", ""), "cache_key": ("s", ""),
          "config_json": ("s", ""), "run_count": ("i", "1")}
@@ -94,8 +96,20 @@ def main():
     status = columns["status"]
     if status is not None and not set(status) <= STATUSES:
         fail(f"unknown statuses {set(status) - STATUSES}")
-    if columns["miss_distance_m"] is not None and not np.all(np.isnan(columns["miss_distance_m"])):
-        fail("miss_distance_m is reserved (NaN) until the clearance evaluation")
+    # Clearance: a verdict for runs with a clearance model, a miss distance with its component,
+    # and a collision component exactly for the runs whose status is collision.
+    verdict, miss, component = columns["verdict"], columns["miss_distance_m"], columns["miss_component"]
+    if verdict is not None and status is not None:
+        if not set(verdict) <= {"safe", "unsafe", ""} or set(verdict[status == "invalid_input"]) - {""}:
+            fail(f"verdict must be safe, unsafe or empty (always empty for invalid_input): {set(verdict)}")
+        failed_first = columns["first_failed_criterion"]
+        if failed_first is not None and np.any((verdict == "unsafe") != (failed_first != "")):
+            fail("first_failed_criterion must be set exactly for unsafe runs")
+        collided = columns["collision_component"] != ""
+        if np.any(collided != (status == "collision")):
+            fail("collision_component must be set exactly for runs with status collision")
+    if miss is not None and component is not None and np.any(np.isnan(miss) != (component == "")):
+        fail("miss_distance_m and miss_component must be set together")
     flow_index = columns["flow_index"]
     if flow_index is not None and (flow_index.min() < -1 or flow_index.max() >= n_flow):
         fail("flow_index out of range")
@@ -115,6 +129,8 @@ def main():
                     for a in spec.get("sweep", {}).get("axes", []) + spec.get("monte_carlo", {}).get("dispersions", [])]
         if sorted(expected) != sorted(inputs.keys()):
             fail(f"inputs {sorted(inputs.keys())}, spec has {sorted(expected)}")
+        if "criteria" in spec and json.loads(f.attrs["criteria_json"]) != spec["criteria"]:
+            fail(f"criteria_json {f.attrs['criteria_json']} is not the spec's criteria {spec['criteria']}")
         samples = spec.get("monte_carlo", {}).get("samples", 1)
         if n % samples:
             fail("run count is not a multiple of the samples per point")

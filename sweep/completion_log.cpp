@@ -14,7 +14,7 @@
 namespace storesep::sweep {
 namespace {
 
-constexpr char kMagic[8] = {'S', 'S', 'E', 'P', 'L', 'O', 'G', '1'};
+constexpr char kMagic[8] = {'S', 'S', 'E', 'P', 'L', 'O', 'G', '2'};
 constexpr std::size_t kHeaderBytes = 8 + 8 + 8 + 8;  // magic, spec hash, run count, header hash
 constexpr std::uint64_t kRecordMagic = 0x52554e5245434f52ull;  // "RUNRECOR"
 constexpr std::size_t kRecordOverhead = 8 * 4;                  // magic, run id, size, hash
@@ -98,6 +98,17 @@ void EncodeResult(const trajectory::TrajectoryResult& r, std::vector<unsigned ch
   e.Put(r.maxima.max_abs_dphi_rad);
   e.Put(r.maxima.max_abs_q_radps);
   e.Put(r.maxima.max_abs_r_radps);
+  // The clearance summary as the results file stores it (per-component details stay out).
+  const trajectory::ClearanceSummary& c = r.clearance;
+  e.Put<std::uint8_t>(c.evaluated ? 1 : 0);
+  e.Put(c.min_distance_m);
+  e.Put(c.t_min_s);
+  e.PutString(c.nearest_component);
+  e.Put<std::uint8_t>(c.collision ? 1 : 0);
+  e.PutString(c.collision_component);
+  e.Put(c.collision_t_s);
+  e.Put<std::uint8_t>(c.verdict.safe ? 1 : 0);
+  e.PutString(c.verdict.first_failed);
   e.PutDoubles(r.history.t_s);
   e.Put<std::uint64_t>(r.history.channels.size());
   for (const auto& channel : r.history.channels) {
@@ -124,6 +135,16 @@ trajectory::TrajectoryResult DecodeResult(const unsigned char* data, std::size_t
   r.maxima.max_abs_dphi_rad = d.Get<double>();
   r.maxima.max_abs_q_radps = d.Get<double>();
   r.maxima.max_abs_r_radps = d.Get<double>();
+  trajectory::ClearanceSummary& c = r.clearance;
+  c.evaluated = d.Get<std::uint8_t>() != 0;
+  c.min_distance_m = d.Get<double>();
+  c.t_min_s = d.Get<double>();
+  c.nearest_component = d.GetString();
+  c.collision = d.Get<std::uint8_t>() != 0;
+  c.collision_component = d.GetString();
+  c.collision_t_s = d.Get<double>();
+  c.verdict.safe = d.Get<std::uint8_t>() != 0;
+  c.verdict.first_failed = d.GetString();
   r.history.t_s = d.GetDoubles();
   const auto channels = d.Get<std::uint64_t>();
   for (std::uint64_t i = 0; i < channels; ++i) {

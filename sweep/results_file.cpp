@@ -131,6 +131,8 @@ void WriteResultsFile(const std::filesystem::path& path, const StudyPlan& plan, 
   std::vector<std::string> status(n), message(n);
   std::vector<double> t_end(n), eos_t(n), eos_w(n), eos_q(n), max_theta(n), max_psi(n), max_phi(n), max_q(n), max_r(n);
   std::vector<std::int64_t> evaluations(n), steps(n), eos_reached(n), valid_length(n);
+  std::vector<double> miss_distance(n, kNaN), miss_t(n, kNaN), collision_t(n, kNaN);
+  std::vector<std::string> miss_component(n), collision_component(n), verdict(n), first_failed(n);
   for (std::size_t first = 0; first < n; first += rows) {
     const std::size_t count = std::min(rows, n - first);
     for (auto& values : block) values.assign(count * nt, kNaN);
@@ -147,6 +149,19 @@ void WriteResultsFile(const std::filesystem::path& path, const StudyPlan& plan, 
       eos_t[i] = result.end_of_stroke.reached ? result.end_of_stroke.t_s : kNaN;
       eos_w[i] = result.end_of_stroke.reached ? result.end_of_stroke.w_mps : kNaN;
       eos_q[i] = result.end_of_stroke.reached ? result.end_of_stroke.q_radps : kNaN;
+      if (const auto& c = result.clearance; c.evaluated) {
+        if (!c.nearest_component.empty()) {
+          miss_distance[i] = c.min_distance_m;
+          miss_t[i] = c.t_min_s;
+          miss_component[i] = c.nearest_component;
+        }
+        if (c.collision) {
+          collision_component[i] = c.collision_component;
+          collision_t[i] = c.collision_t_s;
+        }
+        verdict[i] = c.verdict.safe ? "safe" : "unsafe";
+        first_failed[i] = c.verdict.first_failed;
+      }
       const bool ran = !result.history.t_s.empty();
       max_theta[i] = ran ? result.maxima.max_abs_dtheta_rad : kNaN;
       max_psi[i] = ran ? result.maxima.max_abs_dpsi_rad : kNaN;
@@ -190,7 +205,7 @@ void WriteResultsFile(const std::filesystem::path& path, const StudyPlan& plan, 
   {
     std::vector<std::int64_t> point(n), sample(n), flow_index(n);
     std::vector<std::uint64_t> seed(n, plan.spec.monte_carlo.seed);
-    std::vector<std::string> cache_key(n), empty(n);
+    std::vector<std::string> cache_key(n);
     for (std::size_t i = 0; i < n; ++i) {
       point[i] = static_cast<std::int64_t>(plan.runs[i].sweep_point);
       sample[i] = static_cast<std::int64_t>(plan.runs[i].sample);
@@ -217,15 +232,14 @@ void WriteResultsFile(const std::filesystem::path& path, const StudyPlan& plan, 
     run_columns.push_back(WriteDoubles(runs, "max_abs_q_radps", max_q, "rad/s"));
     run_columns.push_back(WriteDoubles(runs, "max_abs_r_radps", max_r, "rad/s"));
     run_columns.push_back(WriteInts(runs, "time_valid_length", valid_length, "1"));
-    // Reserved for the clearance evaluation (criteria in the root attribute criteria_json).
-    for (const char* name : {"miss_distance_m"}) {
-      run_columns.push_back(WriteDoubles(runs, name, std::vector<double>(n, kNaN), "m"));
-      h5::WriteAttribute(run_columns.back(), "filled_by", std::string("clearance evaluation (not yet run: NaN)"));
-    }
-    for (const char* name : {"miss_component", "verdict"}) {
-      run_columns.push_back(WriteStrings(runs, name, empty));
-      h5::WriteAttribute(run_columns.back(), "filled_by", std::string("clearance evaluation (not yet run: empty)"));
-    }
+    // The clearance evaluation (engine/clearance) against the criteria of root attribute criteria_json.
+    run_columns.push_back(WriteDoubles(runs, "miss_distance_m", miss_distance, "m"));
+    run_columns.push_back(WriteDoubles(runs, "miss_t_s", miss_t, "s"));
+    run_columns.push_back(WriteStrings(runs, "miss_component", miss_component));
+    run_columns.push_back(WriteStrings(runs, "collision_component", collision_component));
+    run_columns.push_back(WriteDoubles(runs, "collision_t_s", collision_t, "s"));
+    run_columns.push_back(WriteStrings(runs, "verdict", verdict));
+    run_columns.push_back(WriteStrings(runs, "first_failed_criterion", first_failed));
   }
   for (const auto& column : run_columns) Attach(column, run_scale, 0);
 
@@ -282,15 +296,11 @@ void WriteResultsFile(const std::filesystem::path& path, const StudyPlan& plan, 
     for (const auto& column : columns) Attach(column, flow_scale, 0);
   }
 
-  json criteria = json::object();
-  const auto put = [&](const char* key, const std::optional<double>& value) {
-    if (value) criteria[key] = *value;
-  };
-  put("min_miss_distance", plan.spec.criteria.min_miss_distance);
-  put("max_abs_pitch_deg", plan.spec.criteria.max_abs_pitch_deg);
-  put("max_abs_yaw_deg", plan.spec.criteria.max_abs_yaw_deg);
-  put("max_abs_roll_deg", plan.spec.criteria.max_abs_roll_deg);
-  put("evaluate_until_s", plan.spec.criteria.evaluate_until_s);
+  // The criteria every run was judged by: the base configuration's, with the spec's criteria
+  // written over them (LoadStudySpec).
+  const json criteria = plan.spec.base_document.contains("/clearance/criteria"_json_pointer)
+                            ? plan.spec.base_document["/clearance/criteria"_json_pointer]
+                            : json::object();
   h5::WriteAttribute(file, "format", std::string(kResultsFormat));
   h5::WriteAttribute(file, "format_version", kResultsFormatVersion);
   h5::WriteAttribute(file, "storesep_version", info.software_version);

@@ -4,6 +4,7 @@
 #include <limits>
 #include <set>
 
+#include "engine/config/clearance_reader.hpp"
 #include "engine/config/json_file.hpp"
 #include "engine/config/json_reader.hpp"
 #include "sweep/parameters.hpp"
@@ -360,15 +361,15 @@ MonteCarloSpec ReadMonteCarlo(std::optional<ObjectReader> in, const SweepSpec& s
   return mc;
 }
 
-CriteriaSpec ReadCriteria(std::optional<ObjectReader> in) {
-  CriteriaSpec criteria;
-  if (!in) return criteria;
-  criteria.min_miss_distance = in->OptionalNumber("min_miss_distance", NumberRule::NonNegative());
-  criteria.max_abs_pitch_deg = in->OptionalNumber("max_abs_pitch_deg", NumberRule::Closed(0.0, 180.0));
-  criteria.max_abs_yaw_deg = in->OptionalNumber("max_abs_yaw_deg", NumberRule::Closed(0.0, 180.0));
-  criteria.max_abs_roll_deg = in->OptionalNumber("max_abs_roll_deg", NumberRule::Closed(0.0, 180.0));
-  criteria.evaluate_until_s = in->OptionalNumber("evaluate_until_s", NumberRule::Positive());
-  return criteria;
+// The criteria keep their JSON form: LoadStudySpec writes them over the base configuration's
+// /clearance/criteria, where each run's trajectory applies them in the configuration's units. They
+// are checked here with the configuration's own rules, so errors name the spec's /criteria.
+nlohmann::json ReadCriteria(ObjectReader& root) {
+  const json* raw = root.Raw("criteria");
+  if (!raw) return nullptr;
+  ObjectReader in(*raw, "/criteria", root.ToSI(), root.Errors());
+  (void)config::ReadSeparationCriteria(in);
+  return *raw;
 }
 
 OutputsSpec ReadOutputs(std::optional<ObjectReader> in) {
@@ -433,7 +434,7 @@ StudySpec ParseStudySpec(const json& document, const std::filesystem::path& spec
   }
   spec.sweep = ReadSweep(root.OptionalObject("sweep"));
   spec.monte_carlo = ReadMonteCarlo(root.OptionalObject("monte_carlo"), spec.sweep);
-  spec.criteria = ReadCriteria(root.OptionalObject("criteria"));
+  spec.criteria = ReadCriteria(root);
   spec.outputs = ReadOutputs(root.OptionalObject("outputs"));
   root.Finish();
   return spec;
@@ -469,6 +470,7 @@ StudySpecLoad LoadStudySpec(const std::filesystem::path& path, const std::string
     }
     spec.base_document[target] = value;
   }
+  if (!spec.criteria.is_null()) spec.base_document["clearance"]["criteria"] = spec.criteria;
   if (result.errors.empty()) result.spec = std::move(spec);
   return result;
 }

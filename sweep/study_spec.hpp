@@ -57,15 +57,6 @@ struct MonteCarloSpec {
   Eigen::MatrixXd cholesky;
 };
 
-/// Safe-separation criteria (stored for the clearance evaluation; not applied by the sweep).
-struct CriteriaSpec {
-  std::optional<double> min_miss_distance;  ///< config length unit
-  std::optional<double> max_abs_pitch_deg;
-  std::optional<double> max_abs_yaw_deg;
-  std::optional<double> max_abs_roll_deg;
-  std::optional<double> evaluate_until_s;
-};
-
 /// Channels recorded when the spec names none (TrajectoryResult channel names).
 inline const std::vector<std::string> kDefaultChannels = {"dxi_m", "deta_m", "dzeta_m", "dphi_deg", "dtheta_deg", "dpsi_deg"};
 
@@ -82,7 +73,9 @@ struct StudySpec {
   nlohmann::json overrides = nlohmann::json::object();  ///< pointer -> value
   SweepSpec sweep;
   MonteCarloSpec monte_carlo;
-  CriteriaSpec criteria;
+  /// Safe-separation criteria: the object of a configuration's /clearance/criteria (same keys,
+  /// the base configuration's units), written over it in base_document; null when absent.
+  nlohmann::json criteria;
   OutputsSpec outputs;
   nlohmann::json document;       ///< the spec as read, for provenance
   nlohmann::json base_document;  ///< the base configuration with the overrides applied

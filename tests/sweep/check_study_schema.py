@@ -25,6 +25,8 @@ MUTATIONS = [
     (lambda d: d["outputs"].update({"output_interval_s": 0}), "/outputs/output_interval_s"),
     (lambda d: d["sweep"].update({"points": 4}), "/sweep"),
     (lambda d: d["criteria"].update({"max_abs_pitch_deg": 200}), "/criteria/max_abs_pitch_deg"),
+    (lambda d: d["criteria"].update({"vertical_displacement": {"below": 1.0}}), "/criteria/vertical_displacement"),
+    (lambda d: d["criteria"].update({"min_mis_distance": 1.0}), "/criteria"),
     (lambda d: d["base"].update({"overrides": {"flight/mach": 0.5}}), "/base/overrides"),
 ]
 
@@ -37,7 +39,11 @@ def main():
     with open(os.path.join(ROOT, "results_schema", "study.schema.json")) as f:
         schema = json.load(f)
     jsonschema.Draft202012Validator.check_schema(schema)
-    validator = jsonschema.Draft202012Validator(schema)
+    # The criteria refer to the configuration schema's /clearance/criteria.
+    with open(os.path.join(ROOT, "results_schema", "config.schema.json")) as f:
+        config_schema = json.load(f)
+    resolver = jsonschema.RefResolver.from_schema(schema, store={config_schema["$id"]: config_schema})
+    validator = jsonschema.Draft202012Validator(schema, resolver=resolver)
     failures = []
     specs = sorted(glob.glob(os.path.join(ROOT, "configs", "studies", "*.json")))
     if len(specs) < 3:

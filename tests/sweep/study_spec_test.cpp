@@ -95,6 +95,20 @@ TEST(StudySpec, BaseConfigErrorsNameTheBaseFile) {
                                .string());
 }
 
+TEST(StudySpec, CriteriaFollowTheConfigurationRulesAndReplaceTheBaseCriteria) {
+  EXPECT_EQ(ErrorsOf({{"criteria", {{"max_abs_pitch_deg", 200}, {"vertical_displacement", {{"below", 2}}}, {"min_mis_distance", 1}}}}),
+            (std::vector<std::string>{
+                "studies/x.json: /criteria/vertical_displacement: missing required key \"by_time_s\"",
+                "studies/x.json: /criteria/max_abs_pitch_deg = 200: must be <= 180",
+                "studies/x.json: /criteria/min_mis_distance: unknown key (did you mean \"min_miss_distance\"?)"}));
+  // single_sc_finned.json carries its own criteria; the study's replace them as a whole.
+  const auto folder = ScratchFolder("spec_criteria");
+  const auto load = LoadStudySpec(WriteSpec(folder, {{"criteria", {{"min_miss_distance", 0.0833}}}}), "x.json");
+  ASSERT_TRUE(load.spec) << load.errors.front();
+  EXPECT_EQ(load.spec->base_document["clearance"]["criteria"], (json{{"min_miss_distance", 0.0833}}));
+  EXPECT_EQ(load.spec->base_document["clearance"]["fin_thickness"], 0.02);  // the rest of /clearance stays
+}
+
 TEST(StudySpec, RangesExpandInclusivelyByStepAndByCount) {
   const auto folder = ScratchFolder("spec_ranges");
   const StudySpec spec = testing::SpecOrDie(
