@@ -3,6 +3,8 @@
 add_library(storesep_flow
   horseshoe_vortex.cpp
   source_strip.cpp
+  source_strip_far_field.cpp
+  source_strip_field.cpp
   source_strip_report.cpp
   point_sources.cpp
   dividing_streamline.cpp

@@ -26,3 +26,8 @@ storesep_add_test(NAME flow_source_strip_test
   SOURCES source_strip_test.cpp
   LIBS storesep::flow
   LABELS verification)
+# Far-field rules of the source strips and the batched strip field against the exact sheets.
+storesep_add_test(NAME flow_source_strip_far_field_test
+  SOURCES source_strip_far_field_test.cpp
+  LIBS storesep::flow
+  LABELS verification)
