@@ -98,12 +98,12 @@ AirframeFlow AirframeFlow::Build(const geometry::AirframeDescription& airframe, 
       wing_pylon = std::make_shared<const WingPylonSolution>(WingPylonSolution::Solve(
           AssembleWingPylonProblem(*airframe.wing, airframe.pylons, fuselage, bodies, options.mach, options.wing_pylon)));
     }
-    flow.wing_pylon_ = WingPylonField(std::move(wing_pylon), options.alpha_rad);
+    flow.wing_pylon_ = WingPylonField(std::move(wing_pylon), options.alpha_rad, options.thickness_field);
   } else {
     // Report 5.1: the wing and what hangs from it are ignored; a fuselage pylon's volume is not.
     auto strips = std::make_shared<ThicknessStrips>(
         LayOutThicknessStrips(nullptr, airframe.pylons, fuselage, stretch, options.wing_pylon.thickness));
-    if (!strips->pylon.empty()) flow.wing_pylon_ = WingPylonField(std::move(strips));
+    if (!strips->pylon.empty()) flow.wing_pylon_ = WingPylonField(std::move(strips), options.thickness_field);
   }
   return flow;
 }

@@ -51,6 +51,10 @@ struct AirframeFlowOptions {
   bool store_under_fuselage = false;
   SourceFitParams source_fit;  ///< placement defaults; each shape's own "sources" override them
   WingPylonOptions wing_pylon;  ///< lattice core and thickness-strip resolution
+  /// How the wing and pylon strips are evaluated in this field: exact sheets near each strip,
+  /// its far-field rule beyond the radius where that errs by at most the stated relative bound
+  /// (source_strip_field.hpp). The wing-pylon boundary condition always uses the exact sheets.
+  SourceStripFieldOptions thickness_field;
 };
 
 /// One fitted body and how well its sources reproduce it.

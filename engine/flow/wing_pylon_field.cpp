@@ -2,14 +2,20 @@
 
 namespace storesep::flow {
 
-WingPylonField::WingPylonField(std::shared_ptr<const WingPylonSolution> solution, double alpha_rad)
+WingPylonField::WingPylonField(std::shared_ptr<const WingPylonSolution> solution, double alpha_rad,
+                               const SourceStripFieldOptions& thickness_field)
     : solution_(std::move(solution)) {
   circulation_ = solution_->Circulation(alpha_rad).array();
   // Aliasing constructor: the strips live as long as the solution that owns them.
   strips_ = std::shared_ptr<const ThicknessStrips>(solution_, &solution_->Strips());
+  wing_thickness_ = SourceStripField(strips_->wing, thickness_field);
+  pylon_thickness_ = SourceStripField(strips_->pylon, thickness_field);
 }
 
-WingPylonField::WingPylonField(std::shared_ptr<const ThicknessStrips> strips) : strips_(std::move(strips)) {}
+WingPylonField::WingPylonField(std::shared_ptr<const ThicknessStrips> strips, const SourceStripFieldOptions& thickness_field)
+    : strips_(std::move(strips)),
+      wing_thickness_(strips_->wing, thickness_field),
+      pylon_thickness_(strips_->pylon, thickness_field) {}
 
 void WingPylonField::AddVortexVelocity(const Vec3Batch& p_I, Vec3Batch& u_I) const {
   if (!HasVortices()) return;
@@ -17,11 +23,11 @@ void WingPylonField::AddVortexVelocity(const Vec3Batch& p_I, Vec3Batch& u_I) con
 }
 
 void WingPylonField::AddWingThicknessVelocity(const Vec3Batch& p_I, Vec3Batch& u_I) const {
-  if (strips_) AddSourceStripVelocity(strips_->wing, p_I, u_I);
+  wing_thickness_.AddVelocity(p_I, u_I);
 }
 
 void WingPylonField::AddPylonThicknessVelocity(const Vec3Batch& p_I, Vec3Batch& u_I) const {
-  if (strips_) AddSourceStripVelocity(strips_->pylon, p_I, u_I);
+  pylon_thickness_.AddVelocity(p_I, u_I);
 }
 
 }  // namespace storesep::flow

@@ -13,6 +13,7 @@
 
 #include "engine/common/vector_types.hpp"
 #include "engine/flow/horseshoe_vortex.hpp"
+#include "engine/flow/source_strip_field.hpp"
 #include "engine/flow/wing_pylon_solution.hpp"
 #include "engine/flow/wing_pylon_thickness.hpp"
 
@@ -21,10 +22,12 @@ namespace storesep::flow {
 class WingPylonField {
  public:
   WingPylonField() = default;
-  /// The lattice of solution at compressible alpha (rad), with the solution's strips.
-  WingPylonField(std::shared_ptr<const WingPylonSolution> solution, double alpha_rad);
+  /// The lattice of solution at compressible alpha (rad), with the solution's strips evaluated
+  /// as thickness_field says (source_strip_field.hpp: exact near, far-field rule beyond).
+  WingPylonField(std::shared_ptr<const WingPylonSolution> solution, double alpha_rad,
+                 const SourceStripFieldOptions& thickness_field = {});
   /// Thickness strips only (no lattice): e.g. fuselage-mounted pylons when the wing is ignored.
-  explicit WingPylonField(std::shared_ptr<const ThicknessStrips> strips);
+  explicit WingPylonField(std::shared_ptr<const ThicknessStrips> strips, const SourceStripFieldOptions& thickness_field = {});
 
   /// Adds the velocity u' / V (frame I) induced at p_I (m) by every horseshoe and its image.
   void AddVortexVelocity(const Vec3Batch& p_I, Vec3Batch& u_I) const;
@@ -44,6 +47,7 @@ class WingPylonField {
  private:
   std::shared_ptr<const WingPylonSolution> solution_;
   std::shared_ptr<const ThicknessStrips> strips_;
+  SourceStripField wing_thickness_, pylon_thickness_;  // strips_ in the kernels' layout
   Eigen::ArrayXd circulation_;
 };
 

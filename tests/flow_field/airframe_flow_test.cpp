@@ -4,6 +4,8 @@
 
 #include "engine/flow/airframe_flow.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <random>
 
@@ -118,6 +120,40 @@ TEST(AirframeFlow, CompressibleFieldIsTheStretchedIncompressibleFieldMappedBack)
     EXPECT_NEAR(u.y(i), u_incompressible.y() / beta, 1e-14);
     EXPECT_NEAR(u.z(i), u_incompressible.z() / beta, 1e-14);
   }
+}
+
+TEST(AirframeFlow, ThicknessFarFieldAgreesWithTheExactStripsAlongTheStoreSurvey) {
+  // The finned reference store's centreline and a ring at fin radius around it (what the load
+  // evaluation samples), at carriage and dropped 0.3, 1 and 3 m: the default far-field rules
+  // against the exact sheets everywhere (source_strip_field.hpp).
+  const auto config = Load("single_sc_finned.json");
+  AirframeFlowOptions options = OptionsFor(config, config.flight.mach);
+  const AirframeFlow approximate = AirframeFlow::Build(config.airframe, options);
+  options.thickness_field.far_field_relative_tolerance = 0.0;
+  const AirframeFlow exact = AirframeFlow::Build(config.airframe, options);
+  constexpr double kFt = 0.3048;
+  const Vec3 nose(-26.7398 * kFt, -5.833 * kFt, 1.893 * kFt);
+  std::vector<Vec3> points;
+  for (double drop : {0.0, 0.3, 1.0, 3.0}) {
+    for (int i = 0; i < 21; ++i) {
+      const Vec3 axis = nose + Vec3(-8.0 * kFt * i / 20.0, 0.0, drop);
+      points.push_back(axis);
+      const double angle = 2.0 * 3.141592653589793 * i / 7.0;
+      points.push_back(axis + 1.25 * kFt * Vec3(0.0, std::cos(angle), std::sin(angle)));
+    }
+  }
+  Vec3Batch p(static_cast<Eigen::Index>(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) p.Set(static_cast<Eigen::Index>(i), points[i]);
+  Vec3Batch u(p.size()), u_exact(p.size());
+  AirframeFlow::Workspace workspace;
+  approximate.Velocity(p, u, workspace);
+  exact.Velocity(p, u_exact, workspace);
+  const double worst = std::max({(u.x - u_exact.x).abs().maxCoeff(), (u.y - u_exact.y).abs().maxCoeff(),
+                                 (u.z - u_exact.z).abs().maxCoeff()});
+  // Velocities are per unit free-stream speed: 1e-6 of V.
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_GT(worst, 0.0);  // the far-field rules are in use
+  std::printf("[ measured ] far-field vs exact thickness strips along the store: max |du| / V = %.1e\n", worst);
 }
 
 TEST(AirframeFlow, StoreAloneHasNoAirframeField) {
