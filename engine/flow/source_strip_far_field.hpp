@@ -23,6 +23,17 @@
 // which the Jacobian varies, therefore integrate every polynomial of degree <= D = 2n - 1 (2n
 // when it varies along both).
 //
+// A sharper bound for one rule (FarFieldRuleRelativeErrorBound) uses its actual moment errors.
+// The degree-k term of the kernel is (1/k!) grad^(k+1)(1/|R|) contracted with s^(x)k, so the
+// rule errs in it by (1/k!) grad^(k+1)(1/|R|) : E_k, E_k = int s^(x)k dA - sum_i w_i s_i^(x)k
+// (zero for k <= D). Cauchy-Schwarz and ||grad^m(1/r)||_F = sqrt((2m - 1)!! m!) / r^(m+1) (the
+// symmetric trace-free identity grad^m(1/r) = (-1)^m (2m - 1)!! <n^(x)m> / r^(m+1), with
+// ||<n^(x)m>||^2 = m! / (2m - 1)!!) bound it by ||E_k||_F sqrt((2k + 1)!! (k + 1)!) / (k! r^(k+2)).
+// ||E_k||_F is computed for D < k <= kMomentDegreeLimit (in-plane coordinates, exact moments from
+// a Gauss rule exact to that degree); beyond it the generic per-degree term above is used. This
+// is 10 to 200 times tighter than the generic bound (the Gauss rules miss far less than a whole
+// moment of each degree), so the acceptance radii shrink by a third or more.
+//
 // Thread safety: pure functions; concurrent calls are safe.
 
 #include <vector>
@@ -39,7 +50,16 @@ struct SourceStripFarFieldRule {
   Vec3 center_I{Vec3::Zero()};      ///< c: mean of the four vertices (m)
   double radius_m{0.0};             ///< a: largest vertex distance from c (m); the sheet lies within it
   int exact_degree{0};              ///< D: every polynomial of degree <= D is integrated exactly
+  double area_m2{0.0};              ///< A
+  /// ||E_k||_F (m^(k+2)) for k = D + 1 .. kMomentDegreeLimit (header comment).
+  std::vector<double> moment_error_norms;
+  /// The same as dimensionless bound coefficients ||E_k||_F sqrt((2k + 1)!! (k + 1)!) / (k! A a^k),
+  /// each capped at the generic 2 sqrt((k + 1)(k + 2)): the bound is sum_k coefficient_k t^k.
+  std::vector<double> error_coefficients;
 };
+
+/// Highest degree whose rule moment errors are computed; the bound uses the generic term above it.
+inline constexpr int kMomentDegreeLimit = 16;
 
 /// The Gauss-Legendre product rule on the sheet's bilinear map from [-1, 1]^2 (q0 at (-1, -1),
 /// q1 at (1, -1), q2 at (1, 1), q3 at (-1, 1)) with n points per direction (n >= 1), n + 1 along
@@ -47,13 +67,22 @@ struct SourceStripFarFieldRule {
 /// (D = 2n if it varies along both directions).
 /// Throws std::invalid_argument if n < 1 or the quadrilateral is not convex.
 SourceStripFarFieldRule MakeSourceStripFarFieldRule(const SourceStrip& strip, int points_per_direction);
+/// The rules with 1 .. max_points_per_direction points per direction, sharing the exact moments.
+std::vector<SourceStripFarFieldRule> MakeSourceStripFarFieldRules(const SourceStrip& strip, int max_points_per_direction);
 
-/// Bound on |v_rule - v| / |v| for a rule exact to degree exact_degree, at t = a / r in [0, 1)
-/// (the header comment derives it). Returns +infinity for t >= 1.
+/// Generic bound on |v_rule - v| / |v| for any rule exact to degree exact_degree with positive
+/// weights, at t = a / r in [0, 1) (the header comment derives it). +infinity for t >= 1.
 double FarFieldRelativeErrorBound(int exact_degree, double t);
 
+/// The sharper bound on |v_rule - v| / |v| of this rule at t = a / r in [0, 1), from its moment
+/// errors (header comment). Never above FarFieldRelativeErrorBound(rule.exact_degree, t).
+double FarFieldRuleRelativeErrorBound(const SourceStripFarFieldRule& rule, double t);
+
 /// The largest t = a / r at which FarFieldRelativeErrorBound(exact_degree, t) <= relative_tolerance
-/// (> 0): field points farther than a / t from c may use the rule.
+/// (> 0): field points farther than a / t from c may use any such rule.
 double FarFieldAcceptanceRatio(int exact_degree, double relative_tolerance);
+
+/// The same for FarFieldRuleRelativeErrorBound of one rule (at least FarFieldAcceptanceRatio of its degree).
+double FarFieldAcceptanceRatio(const SourceStripFarFieldRule& rule, double relative_tolerance);
 
 }  // namespace storesep::flow

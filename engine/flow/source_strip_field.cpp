@@ -67,9 +67,10 @@ SourceStripField::SourceStripField(std::span<const SourceStrip> strips, const So
   std::vector<SourceStripFarFieldRule> rules;  // strip i, level l at i * levels + l
   Eigen::Index rule_points = 0;
   for (const SourceStrip& strip : strips) {
-    for (int l = 0; l < levels; ++l) {
-      rules.push_back(MakeSourceStripFarFieldRule(strip, l + 1));
-      rule_points += static_cast<Eigen::Index>(rules.back().points_I.size());
+    if (levels == 0) break;
+    for (SourceStripFarFieldRule& rule : MakeSourceStripFarFieldRules(strip, levels)) {
+      rule_points += static_cast<Eigen::Index>(rule.points_I.size());
+      rules.push_back(std::move(rule));
     }
   }
   for (Eigen::ArrayXd* a : {&rule_x_, &rule_y_, &rule_z_, &rule_q_}) a->resize(rule_points);
@@ -112,7 +113,7 @@ SourceStripField::SourceStripField(std::span<const SourceStrip> strips, const So
     k.levels = levels;
     for (int l = 0; l < levels; ++l) {
       const SourceStripFarFieldRule& rule = rules[i * static_cast<std::size_t>(levels) + static_cast<std::size_t>(l)];
-      const double radius = rule.radius_m / FarFieldAcceptanceRatio(rule.exact_degree, options.far_field_relative_tolerance);
+      const double radius = rule.radius_m / FarFieldAcceptanceRatio(rule, options.far_field_relative_tolerance);
       k.acceptance_squared[l] = radius * radius;
       k.rule_begin[l] = next;
       for (std::size_t g = 0; g < rule.points_I.size(); ++g, ++next) {

@@ -19,11 +19,14 @@ namespace storesep::flow {
 
 struct SourceStripFieldOptions {
   /// Bound on |v_rule - v| / |v| for each strip and field point where a far-field rule replaces
-  /// the exact sheet (FarFieldRelativeErrorBound, rigorous). 0: the exact sheet everywhere.
+  /// the exact sheet (FarFieldRuleRelativeErrorBound, rigorous). 0: the exact sheet everywhere.
   /// Summed over strips the error is at most this times sum_k |v_k| (the strips' velocities
-  /// without their cancellation). The bound is pessimistic: measured errors of the rules at their
-  /// acceptance radius are 1e-3 of it and below (tests/flow/source_strip_far_field_test.cpp).
-  double far_field_relative_tolerance = 1e-4;
+  /// without their cancellation); measured errors are 1e-1 of the bound and below
+  /// (tests/flow/source_strip_far_field_test.cpp). 1e-5 keeps the finned reference trajectory's
+  /// integrator on the same steps as the exact sheets (1e-4 adds ~3 % steps: the field changes
+  /// by up to the bound where a point crosses an acceptance radius, which step control at
+  /// rtol 1e-8 notices).
+  double far_field_relative_tolerance = 1e-5;
   /// Gauss points per direction of the most accurate far-field rule (1 to 8). Rules with
   /// 1 .. n points per direction are all kept; each (strip, packet of points) uses the cheapest
   /// whose acceptance radius every point of the packet clears.

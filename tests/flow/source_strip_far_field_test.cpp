@@ -173,13 +173,16 @@ Vec3 RuleVelocity(const SourceStripFarFieldRule& rule, double sigma, const Vec3&
 }
 
 TEST(SourceStripFarFieldRule, ErrorAgainstTheExactSheetStaysBelowTheBoundAtAndBeyondTheAcceptanceRadius) {
+  constexpr double kRoundoff = 1e-13;
   Uniform rng(101);
   for (const SourceStrip& raw : Strips()) {
     const SourceStrip s = Planar(raw);
     for (int n = 1; n <= 5; ++n) {
       const SourceStripFarFieldRule rule = MakeSourceStripFarFieldRule(s, n);
       for (double tolerance : {1e-3, 1e-5}) {
-        const double t_max = FarFieldAcceptanceRatio(rule.exact_degree, tolerance);
+        // The acceptance ratio of the rule's own (sharper) bound, at least that of the generic one.
+        const double t_max = FarFieldAcceptanceRatio(rule, tolerance);
+        EXPECT_GE(t_max, FarFieldAcceptanceRatio(rule.exact_degree, tolerance));
         double worst = 0.0, worst_over_bound = 0.0;
         for (int k = 0; k < 400; ++k) {
           // Half the points on the acceptance sphere itself, the rest out to four times it.
@@ -187,14 +190,17 @@ TEST(SourceStripFarFieldRule, ErrorAgainstTheExactSheetStaysBelowTheBoundAtAndBe
           const Vec3 p = rule.center_I + rule.radius_m / t * rng.Direction();
           const Vec3 exact = CalcSourceStripVelocity(s, p);
           const double error = (RuleVelocity(rule, s.strength_m_s, p) - exact).norm() / exact.norm();
+          const double bound = FarFieldRuleRelativeErrorBound(rule, t);
+          EXPECT_LE(bound, FarFieldRelativeErrorBound(rule.exact_degree, t) * (1.0 + 1e-12));
           worst = std::max(worst, error);
-          worst_over_bound = std::max(worst_over_bound, error / FarFieldRelativeErrorBound(rule.exact_degree, t));
+          // Both velocities carry roundoff of a few 1e-15 relative, above the bound far out.
+          worst_over_bound = std::max(worst_over_bound, error / (bound + kRoundoff));
         }
         EXPECT_LE(worst, tolerance) << "n = " << n;
-        EXPECT_LE(worst_over_bound, 1.0) << "n = " << n;
+        EXPECT_LE(worst_over_bound, 1.0) << "n = " << n << ", tolerance " << tolerance << ", t_max " << t_max;
         if (n == 4 && tolerance == 1e-5) {
-          std::printf("[ measured ] n = 4 rule, bound 1e-5: worst relative error %.1e (%.1e of the bound)\n", worst,
-                      worst_over_bound);
+          std::printf("[ measured ] n = 4 rule, bound 1e-5 at t = %.3f (generic %.3f): worst relative error %.1e (%.1e of the bound)\n",
+                      t_max, FarFieldAcceptanceRatio(rule.exact_degree, tolerance), worst, worst_over_bound);
         }
       }
     }
