@@ -1,5 +1,8 @@
 // One 1-second trajectory of the finned reference store (configs/single_sc_finned.json), and one
 // load evaluation on its own: wall time, load evaluations per trajectory, time per evaluation.
+// Argument 0: the wing and pylon strips as exact sheets everywhere; 1: the default far-field
+// rules (source_strip_field.hpp). The load evaluation is at carriage, the hardest point for
+// the far-field rules (the strips are closest); the trajectory's per-evaluation time is the mean.
 
 #include <filesystem>
 
@@ -18,9 +21,15 @@ const config::Configuration& FinnedStore() {
   return config;
 }
 
+flow::AirframeFlowOptions Options(const config::Configuration& config, const benchmark::State& state) {
+  flow::AirframeFlowOptions options = trajectory::AirframeFlowOptionsFor(config);
+  if (state.range(0) == 0) options.thickness_field.far_field_relative_tolerance = 0.0;
+  return options;
+}
+
 void BM_FinnedStoreTrajectory(benchmark::State& state) {
   const auto& config = FinnedStore();
-  const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, trajectory::AirframeFlowOptionsFor(config));
+  const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, Options(config, state));
   const trajectory::StoreCase store_case = trajectory::MakeStoreCase(config);
   trajectory::TrajectoryWorkspace workspace;
   int evaluations = 0;
@@ -33,11 +42,11 @@ void BM_FinnedStoreTrajectory(benchmark::State& state) {
   state.counters["per_evaluation_s"] =
       benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_FinnedStoreTrajectory)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FinnedStoreTrajectory)->ArgName("far_field")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_FinnedStoreLoadEvaluation(benchmark::State& state) {
   const auto& config = FinnedStore();
-  const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, trajectory::AirframeFlowOptionsFor(config));
+  const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, Options(config, state));
   const trajectory::StoreCase store_case = trajectory::MakeStoreCase(config);
   const trajectory::StoreAerodynamics aerodynamics(store_case);
   trajectory::AerodynamicsWorkspace workspace;
@@ -45,15 +54,15 @@ void BM_FinnedStoreLoadEvaluation(benchmark::State& state) {
     benchmark::DoNotOptimize(aerodynamics.Evaluate(airframe, store_case.initial_state, workspace).total.normal);
   }
 }
-BENCHMARK(BM_FinnedStoreLoadEvaluation)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FinnedStoreLoadEvaluation)->ArgName("far_field")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_AirframeFlowBuild(benchmark::State& state) {
   const auto& config = FinnedStore();
   for (auto _ : state) {
-    benchmark::DoNotOptimize(flow::AirframeFlow::Build(config.airframe, trajectory::AirframeFlowOptionsFor(config)).BodyFits().size());
+    benchmark::DoNotOptimize(flow::AirframeFlow::Build(config.airframe, Options(config, state)).BodyFits().size());
   }
 }
-BENCHMARK(BM_AirframeFlowBuild)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AirframeFlowBuild)->ArgName("far_field")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,6 +1,9 @@
 // Wing-pylon lattice: field interactions per second (vortices with images, and thickness strips)
 // and build (layout + influence matrix + right-hand sides) and solve times, for the reference
-// configuration and for a ~3000-vortex lattice of the same wing.
+// configuration and for a ~3000-vortex lattice of the same wing. The thickness strips three
+// ways: the scalar per-strip sum AddSourceStripVelocity (the path before SourceStripField), the
+// batched exact sheets and the batched far-field rules, with the store points at carriage and
+// dropped 1 m and 3 m (second argument, in cm).
 
 #include <filesystem>
 #include <memory>
@@ -8,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include "engine/config/config_reader.hpp"
+#include "engine/flow/source_strip_field.hpp"
 #include "engine/flow/wing_pylon_field.hpp"
 #include "engine/flow/wing_pylon_solution.hpp"
 
@@ -23,9 +27,9 @@ storesep::config::Configuration Reference() {
               .configuration;
 }
 
-Vec3Batch StorePoints(int n) {
+Vec3Batch StorePoints(int n, double drop_m = 0.0) {
   Vec3Batch p(n);
-  for (int i = 0; i < n; ++i) p.Set(i, Vec3(-8.15 - 2.44 * i / n, -1.78, 0.58 + 0.3 * (i % 3)));
+  for (int i = 0; i < n; ++i) p.Set(i, Vec3(-8.15 - 2.44 * i / n, -1.78, 0.58 + drop_m + 0.3 * (i % 3)));
   return p;
 }
 
@@ -52,21 +56,41 @@ void BM_VortexField(benchmark::State& state) {
 }
 BENCHMARK(BM_VortexField)->Arg(64)->Arg(1024);
 
-void BM_ThicknessField(benchmark::State& state) {
+enum class StripPath { kScalarSum, kBatchedExact, kBatchedFarField };
+
+void ThicknessField(benchmark::State& state, StripPath path) {
   const auto config = Reference();
-  const flow::WingPylonField field(Solve(config, 4, 12), 0.1);
-  const Vec3Batch p = StorePoints(static_cast<int>(state.range(0)));
+  auto solution = Solve(config, 4, 12);
+  const auto& strips = solution->Strips();
+  const flow::SourceStripField wing(strips.wing), pylon(strips.pylon);
+  const Vec3Batch p = StorePoints(static_cast<int>(state.range(0)), 0.01 * static_cast<double>(state.range(1)));
   Vec3Batch u(p.size());
-  const auto& strips = field.Solution()->Strips();
   for (auto _ : state) {
-    field.AddWingThicknessVelocity(p, u);
-    field.AddPylonThicknessVelocity(p, u);
+    switch (path) {
+      case StripPath::kScalarSum:
+        flow::AddSourceStripVelocity(strips.wing, p, u);
+        flow::AddSourceStripVelocity(strips.pylon, p, u);
+        break;
+      case StripPath::kBatchedExact:
+        wing.AddExactVelocity(p, u);
+        pylon.AddExactVelocity(p, u);
+        break;
+      case StripPath::kBatchedFarField:
+        wing.AddVelocity(p, u);
+        pylon.AddVelocity(p, u);
+        break;
+    }
     benchmark::DoNotOptimize(u.x.data());
   }
   state.counters["interactions_per_s"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * p.size() * (strips.wing.size() + strips.pylon.size()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_ThicknessField)->Arg(64);
+void BM_ThicknessFieldScalarSum(benchmark::State& state) { ThicknessField(state, StripPath::kScalarSum); }
+void BM_ThicknessFieldBatchedExact(benchmark::State& state) { ThicknessField(state, StripPath::kBatchedExact); }
+void BM_ThicknessFieldFarField(benchmark::State& state) { ThicknessField(state, StripPath::kBatchedFarField); }
+BENCHMARK(BM_ThicknessFieldScalarSum)->ArgNames({"points", "drop_cm"})->Args({64, 0})->Args({64, 100})->Args({64, 300});
+BENCHMARK(BM_ThicknessFieldBatchedExact)->ArgNames({"points", "drop_cm"})->Args({64, 0})->Args({64, 100})->Args({64, 300});
+BENCHMARK(BM_ThicknessFieldFarField)->ArgNames({"points", "drop_cm"})->Args({64, 0})->Args({64, 100})->Args({64, 300});
 
 void BM_BuildAndSolve(benchmark::State& state) {
   const auto config = Reference();
