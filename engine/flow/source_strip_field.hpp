@@ -28,16 +28,16 @@ struct SourceStripFieldOptions {
   /// rtol 1e-8 notices).
   double far_field_relative_tolerance = 1e-5;
   /// Gauss points per direction of the most accurate far-field rule (1 to 8). Rules with
-  /// 1 .. n points per direction are all kept; each (strip, packet of points) uses the cheapest
-  /// whose acceptance radius every point of the packet clears.
+  /// 1 .. n points per direction are all kept; each field point uses, per strip, the cheapest
+  /// whose acceptance radius it clears, so its velocity does not depend on the rest of its batch.
   int far_field_points_per_direction = 4;
 };
 
 class SourceStripField {
  public:
   SourceStripField() = default;
-  /// Copies the strips' geometry and strengths into the kernels' layout; builds each strip's rule
-  /// and acceptance radius a_k / t_max (FarFieldAcceptanceRatio for its exactness degree).
+  /// Copies the strips' geometry and strengths into the kernels' layout; builds each strip's rules
+  /// and their acceptance radii a_k / t_max (FarFieldAcceptanceRatio of each rule's own bound).
   /// Throws std::invalid_argument for a negative tolerance, fewer than 1 point per direction or
   /// (with a tolerance > 0) a strip that is not a convex quadrilateral.
   explicit SourceStripField(std::span<const SourceStrip> strips, const SourceStripFieldOptions& options = {});
