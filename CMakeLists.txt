@@ -12,7 +12,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(STORESEP_SANITIZE_ADDRESS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STORESEP_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
-option(STORESEP_NATIVE "Build with -march=native (benchmark builds; results are not portable)" OFF)
+# On by default: storesep is built where it runs (tools/setup.sh), and the vectorised flow kernels
+# are 2.4x faster with the host's instruction set (bench/trajectory_bench, BM_FinnedStoreTrajectory).
+# Turn it off for binaries that must run on other CPUs; results then differ in the last bits.
+option(STORESEP_NATIVE "Build with -march=native (binaries for this CPU only)" ON)
 option(STORESEP_BUILD_TESTS "Build the test suite" ON)
 option(STORESEP_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 

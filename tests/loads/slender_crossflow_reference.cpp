@@ -91,7 +91,9 @@ double CruciformRollLoadingByConformalMap(double y, double a, double s) {
 double SlenderLiftLoadingByConformalMap(double y, double a, double s) {
   const double b = s + a * a / s;
   const double sigma = y + a * a / y;
-  return 4.0 * std::sqrt(std::max(0.0, b * b - sigma * sigma));
+  // Factored so that at the tip (sigma == b) the root is exactly zero even when the compiler
+  // contracts b * b - sigma * sigma into a fused multiply-add (-march=native).
+  return 4.0 * std::sqrt(std::max(0.0, (b - sigma) * (b + sigma)));
 }
 
 double PlanarRollDampingIntegralByConformalMap(double a, double s) {
