@@ -69,12 +69,12 @@ void BM_ExecutorFreeFall(benchmark::State& state) {
 }
 BENCHMARK(BM_ExecutorFreeFall)->Args({1, 0})->Args({2, 0})->Args({1, 500})->Args({2, 500})->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Arguments: threads. 16 Monte Carlo samples (ejection velocity, CG) of the finned reference
+// Arguments: threads. 48 Monte Carlo samples (ejection velocity, CG) of the finned reference
 // store, 0.3 s each, on one shared AirframeFlow: the trajectory cost, not the flow build.
 void BM_FinnedMonteCarlo(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   static const StudyPlan plan = [] {
-    StudyPlan p = BenchPlan(16);
+    StudyPlan p = BenchPlan(48);
     p.spec.base_document["trajectory"]["end_time_s"] = 0.3;
     return p;
   }();
