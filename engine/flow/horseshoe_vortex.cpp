@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/flow/field_packets.hpp"
+
 namespace storesep::flow {
 namespace {
 
@@ -14,26 +16,20 @@ constexpr double kInv4Pi = 0.25 / std::numbers::pi;
 constexpr double kTinySquared = 1e-300;
 constexpr double kTinyDenominator = 1e-300;
 
-// Eight points per packet: four AVX or two SSE2 registers per component. Eigen's packet math
-// vectorises sqrt, division and select at plain -O2, where GCC's auto-vectoriser would not
-// (errno-setting sqrt, trapping division under select, very-cheap cost model).
-constexpr Eigen::Index kChunk = 8;
-using Chunk = Eigen::Array<double, kChunk, 1>;
-
 inline double Sqrt(double a) { return std::sqrt(a); }
 inline double Max(double a, double b) { return std::max(a, b); }
 inline double SelectPositive(double key, double if_positive, double otherwise) {
   return key > 0.0 ? if_positive : otherwise;
 }
 template <typename E>
-inline Chunk Sqrt(const Eigen::ArrayBase<E>& a) {
+inline Packet Sqrt(const Eigen::ArrayBase<E>& a) {
   return a.sqrt();
 }
 template <typename E>
-inline Chunk Max(const Eigen::ArrayBase<E>& a, double b) {
+inline Packet Max(const Eigen::ArrayBase<E>& a, double b) {
   return a.max(b);
 }
-inline Chunk SelectPositive(const Chunk& key, const Chunk& if_positive, const Chunk& otherwise) {
+inline Packet SelectPositive(const Packet& key, const Packet& if_positive, const Packet& otherwise) {
   return (key > 0.0).select(if_positive, otherwise);
 }
 
@@ -96,42 +92,18 @@ inline void HorseshoeF(const LegGeometry& g, const T& px, const T& py, const T& 
   fz = bound * cz - trail_end * r2y + trail_start * r1y;
 }
 
-// Field points of one packet; the tail packet repeats its first point so every lane is valid.
-struct PointChunk {
-  Chunk x, y, z;
-  Eigen::Index count;
-};
 
-PointChunk LoadChunk(const Vec3Batch& p, Eigen::Index begin) {
-  PointChunk c;
-  c.count = std::min(kChunk, p.size() - begin);
-  if (c.count == kChunk) {
-    c.x = p.x.segment<kChunk>(begin);
-    c.y = p.y.segment<kChunk>(begin);
-    c.z = p.z.segment<kChunk>(begin);
-  } else {
-    c.x.setConstant(p.x(begin));
-    c.y.setConstant(p.y(begin));
-    c.z.setConstant(p.z(begin));
-    for (Eigen::Index k = 0; k < c.count; ++k) {
-      c.x(k) = p.x(begin + k);
-      c.y(k) = p.y(begin + k);
-      c.z(k) = p.z(begin + k);
-    }
-  }
-  return c;
-}
 
 // Per-unit-circulation velocity of horseshoe g and (optionally) its image at one packet.
 // The image of a horseshoe, traversed for symmetric lift, induces v_image(p) = M v(M p) with
 // M = diag(1, -1, 1) (reflection is improper, the reversed sense restores the sign).
-inline void ChunkVelocity(const LegGeometry& g, const PointChunk& p, Symmetry symmetry, Chunk& vx, Chunk& vy,
-                          Chunk& vz) {
-  HorseshoeF<Chunk>(g, p.x, p.y, p.z, vx, vy, vz);
+inline void ChunkVelocity(const LegGeometry& g, const PointPacket& p, Symmetry symmetry, Packet& vx, Packet& vy,
+                          Packet& vz) {
+  HorseshoeF<Packet>(g, p.x, p.y, p.z, vx, vy, vz);
   if (symmetry == Symmetry::kWithRightPanelImage) {
-    Chunk ix, iy, iz;
-    const Chunk my = -p.y;
-    HorseshoeF<Chunk>(g, p.x, my, p.z, ix, iy, iz);
+    Packet ix, iy, iz;
+    const Packet my = -p.y;
+    HorseshoeF<Packet>(g, p.x, my, p.z, ix, iy, iz);
     vx += ix;
     vy -= iy;
     vz += iz;
@@ -226,11 +198,11 @@ void AddHorseshoeVelocity(const HorseshoeSet& horseshoes, const Eigen::Ref<const
                           const Vec3Batch& p_field_I, Symmetry symmetry, Vec3Batch& v_field_I) {
   assert(circulation_m2_s.size() == horseshoes.size());
   assert(v_field_I.size() == p_field_I.size());
-  for (Eigen::Index begin = 0; begin < p_field_I.size(); begin += kChunk) {
-    const PointChunk p = LoadChunk(p_field_I, begin);
-    Chunk sum_x = Chunk::Zero(), sum_y = Chunk::Zero(), sum_z = Chunk::Zero();
+  for (Eigen::Index begin = 0; begin < p_field_I.size(); begin += kPacketSize) {
+    const PointPacket p = LoadPointPacket(p_field_I, begin);
+    Packet sum_x = Packet::Zero(), sum_y = Packet::Zero(), sum_z = Packet::Zero();
     for (Eigen::Index j = 0; j < horseshoes.size(); ++j) {
-      Chunk vx, vy, vz;
+      Packet vx, vy, vz;
       ChunkVelocity(GeometryOf(horseshoes, j), p, symmetry, vx, vy, vz);
       const double scale = kInv4Pi * circulation_m2_s(j);
       sum_x += scale * vx;
@@ -249,13 +221,13 @@ Eigen::MatrixXd CalcNormalWashMatrix(const HorseshoeSet& horseshoes, const Vec3B
                                      const Vec3Batch& n_control_I, Symmetry symmetry) {
   assert(n_control_I.size() == p_control_I.size());
   Eigen::MatrixXd matrix(p_control_I.size(), horseshoes.size());
-  for (Eigen::Index begin = 0; begin < p_control_I.size(); begin += kChunk) {
-    const PointChunk p = LoadChunk(p_control_I, begin);
-    const PointChunk n = LoadChunk(n_control_I, begin);
+  for (Eigen::Index begin = 0; begin < p_control_I.size(); begin += kPacketSize) {
+    const PointPacket p = LoadPointPacket(p_control_I, begin);
+    const PointPacket n = LoadPointPacket(n_control_I, begin);
     for (Eigen::Index j = 0; j < horseshoes.size(); ++j) {
-      Chunk vx, vy, vz;
+      Packet vx, vy, vz;
       ChunkVelocity(GeometryOf(horseshoes, j), p, symmetry, vx, vy, vz);
-      const Chunk wash = kInv4Pi * (n.x * vx + n.y * vy + n.z * vz);
+      const Packet wash = kInv4Pi * (n.x * vx + n.y * vy + n.z * vz);
       for (Eigen::Index k = 0; k < p.count; ++k) matrix(begin + k, j) = wash(k);
     }
   }

@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include "engine/flow/field_packets.hpp"
 #include "engine/flow/source_strip_far_field.hpp"
 
 namespace storesep::flow {
@@ -18,37 +19,6 @@ constexpr double kInv4Pi = 0.25 / std::numbers::pi;
 constexpr double kFourPi = 4.0 * std::numbers::pi;
 // As in source_strip.cpp: relative distance from the plane below which a point is on the sheet.
 constexpr double kOnPlaneTolerance = 1e-12;
-
-// Eight field points per packet (four SSE2 or two AVX registers per component): Eigen's packet
-// math vectorises sqrt, log, division and select at plain -O2 (see horseshoe_vortex.cpp).
-constexpr Eigen::Index kChunk = 8;
-using Chunk = Eigen::Array<double, kChunk, 1>;
-
-struct PointChunk {
-  Chunk x, y, z;
-  Eigen::Index count;
-};
-
-// The tail packet repeats its first point so every lane holds a valid field point.
-PointChunk LoadChunk(const Vec3Batch& p, Eigen::Index begin) {
-  PointChunk c;
-  c.count = std::min(kChunk, p.size() - begin);
-  if (c.count == kChunk) {
-    c.x = p.x.segment<kChunk>(begin);
-    c.y = p.y.segment<kChunk>(begin);
-    c.z = p.z.segment<kChunk>(begin);
-  } else {
-    c.x.setConstant(p.x(begin));
-    c.y.setConstant(p.y(begin));
-    c.z.setConstant(p.z(begin));
-    for (Eigen::Index k = 0; k < c.count; ++k) {
-      c.x(k) = p.x(begin + k);
-      c.y(k) = p.y(begin + k);
-      c.z(k) = p.z(begin + k);
-    }
-  }
-  return c;
-}
 
 }  // namespace
 
@@ -147,8 +117,8 @@ namespace {
 // atan2 instead of two. |Omega| < 2 pi off the plane, so the argument is exact but for rounding
 // right at +-pi (just off the sheet's interior), where the sign of h picks the branch.
 template <typename Kernel>
-inline void ExactSheetChunk(const Kernel& s, const PointChunk& p, Chunk& vx, Chunk& vy, Chunk& vz) {
-  Chunk rx[4], ry[4], rz[4], rn[4];
+inline void ExactSheetChunk(const Kernel& s, const PointPacket& p, Packet& vx, Packet& vy, Packet& vz) {
+  Packet rx[4], ry[4], rz[4], rn[4];
   for (int e = 0; e < 4; ++e) {
     rx[e] = s.qx[e] - p.x;
     ry[e] = s.qy[e] - p.y;
@@ -159,24 +129,24 @@ inline void ExactSheetChunk(const Kernel& s, const PointChunk& p, Chunk& vx, Chu
   vy.setZero();
   vz.setZero();
   for (int e = 0; e < 4; ++e) {
-    const Chunk sum = rn[e] + rn[(e + 1) % 4];
-    const Chunk line = ((sum + s.length[e]) / (sum - s.length[e])).log();
+    const Packet sum = rn[e] + rn[(e + 1) % 4];
+    const Packet line = ((sum + s.length[e]) / (sum - s.length[e])).log();
     vx += line * s.ox[e];
     vy += line * s.oy[e];
     vz += line * s.oz[e];
   }
   const auto dot = [&](int a, int b) { return rx[a] * rx[b] + ry[a] * ry[b] + rz[a] * rz[b]; };
   // r_a . (r_b x r_c) = r_0 . ((q_b - q_0) x (q_c - q_0)) for triangles that share q_0.
-  const Chunk t1 = rx[0] * s.n1x + ry[0] * s.n1y + rz[0] * s.n1z;
-  const Chunk t2 = rx[0] * s.n2x + ry[0] * s.n2y + rz[0] * s.n2z;
-  const Chunk d02 = dot(0, 2);
-  const Chunk d1 = rn[0] * rn[1] * rn[2] + dot(0, 1) * rn[2] + d02 * rn[1] + dot(1, 2) * rn[0];
-  const Chunk d2 = rn[0] * rn[2] * rn[3] + d02 * rn[3] + dot(0, 3) * rn[2] + dot(2, 3) * rn[0];
-  const Chunk re = d1 * d2 - t1 * t2;
-  const Chunk im = d1 * t2 + t1 * d2;
-  const Chunk height = -(rx[0] * s.nx + ry[0] * s.ny + rz[0] * s.nz);
-  Chunk omega = -2.0 * im.binaryExpr(re, [](double a, double b) { return std::atan2(a, b); });
-  omega = (omega * height < 0.0).select(omega + (height > 0.0).select(Chunk::Constant(kFourPi), -kFourPi), omega);
+  const Packet t1 = rx[0] * s.n1x + ry[0] * s.n1y + rz[0] * s.n1z;
+  const Packet t2 = rx[0] * s.n2x + ry[0] * s.n2y + rz[0] * s.n2z;
+  const Packet d02 = dot(0, 2);
+  const Packet d1 = rn[0] * rn[1] * rn[2] + dot(0, 1) * rn[2] + d02 * rn[1] + dot(1, 2) * rn[0];
+  const Packet d2 = rn[0] * rn[2] * rn[3] + d02 * rn[3] + dot(0, 3) * rn[2] + dot(2, 3) * rn[0];
+  const Packet re = d1 * d2 - t1 * t2;
+  const Packet im = d1 * t2 + t1 * d2;
+  const Packet height = -(rx[0] * s.nx + ry[0] * s.ny + rz[0] * s.nz);
+  Packet omega = -2.0 * im.binaryExpr(re, [](double a, double b) { return std::atan2(a, b); });
+  omega = (omega * height < 0.0).select(omega + (height > 0.0).select(Packet::Constant(kFourPi), -kFourPi), omega);
   omega = (height.abs() > s.on_plane_height).select(omega, 0.0);
   vx = s.strength_over_4pi * (vx + omega * s.nx);
   vy = s.strength_over_4pi * (vy + omega * s.ny);
@@ -188,28 +158,28 @@ inline void ExactSheetChunk(const Kernel& s, const PointChunk& p, Chunk& vx, Chu
 template <bool kUseFarField>
 void SourceStripField::Add(const Vec3Batch& p_I, Vec3Batch& v_I) const {
   assert(v_I.size() == p_I.size());
-  for (Eigen::Index begin = 0; begin < p_I.size(); begin += kChunk) {
-    const PointChunk p = LoadChunk(p_I, begin);
-    Chunk sum_x = Chunk::Zero(), sum_y = Chunk::Zero(), sum_z = Chunk::Zero();
+  for (Eigen::Index begin = 0; begin < p_I.size(); begin += kPacketSize) {
+    const PointPacket p = LoadPointPacket(p_I, begin);
+    Packet sum_x = Packet::Zero(), sum_y = Packet::Zero(), sum_z = Packet::Zero();
     for (const StripKernel& s : kernels_) {
-      Chunk ex, ey, ez;
+      Packet ex, ey, ez;
       if constexpr (kUseFarField) {
         if (s.levels > 0) {
           // Each point takes the cheapest rule whose acceptance radius it clears (level s.levels:
           // none, the exact sheet), so its velocity does not depend on the other points of its packet.
-          const Chunk dx = p.x - s.cx, dy = p.y - s.cy, dz = p.z - s.cz;
-          const Chunk d2 = dx * dx + dy * dy + dz * dz;
-          Chunk lane_level = Chunk::Constant(s.levels);
+          const Packet dx = p.x - s.cx, dy = p.y - s.cy, dz = p.z - s.cz;
+          const Packet d2 = dx * dx + dy * dy + dz * dz;
+          Packet lane_level = Packet::Constant(s.levels);
           for (int level = s.levels - 1; level >= 0; --level) {
-            lane_level = (d2 > s.acceptance_squared[level]).select(Chunk::Constant(level), lane_level);
+            lane_level = (d2 > s.acceptance_squared[level]).select(Packet::Constant(level), lane_level);
           }
           const int lowest = static_cast<int>(lane_level.minCoeff()), highest = static_cast<int>(lane_level.maxCoeff());
           for (int level = lowest; level <= std::min(highest, s.levels - 1); ++level) {
-            Chunk fx = Chunk::Zero(), fy = Chunk::Zero(), fz = Chunk::Zero();
+            Packet fx = Packet::Zero(), fy = Packet::Zero(), fz = Packet::Zero();
             for (Eigen::Index g = s.rule_begin[level]; g < s.rule_end[level]; ++g) {
-              const Chunk gx = p.x - rule_x_(g), gy = p.y - rule_y_(g), gz = p.z - rule_z_(g);
-              const Chunk r2 = gx * gx + gy * gy + gz * gz;
-              const Chunk weight = rule_q_(g) / (r2 * r2.sqrt());
+              const Packet gx = p.x - rule_x_(g), gy = p.y - rule_y_(g), gz = p.z - rule_z_(g);
+              const Packet r2 = gx * gx + gy * gy + gz * gz;
+              const Packet weight = rule_q_(g) / (r2 * r2.sqrt());
               fx += weight * gx;
               fy += weight * gy;
               fz += weight * gz;

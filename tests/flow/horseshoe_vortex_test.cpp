@@ -15,6 +15,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "tests/flow/portable_uniform.hpp"
+
 // Counts heap allocations so that the batched kernels can be shown to make none. Eigen and
 // operator new both allocate through malloc; glibc's __libc_malloc is the real allocator.
 // Sanitizer runtimes own malloc themselves, so there the count is not taken.
@@ -36,16 +38,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
-// Portable uniform draws (the standard distributions differ between libraries).
-class Uniform {
- public:
-  explicit Uniform(std::uint64_t seed) : engine_(seed) {}
-  double operator()(double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-  }
-  Vec3 Direction() {
-    const double z = (*this)(-1.0, 1.0), phi = (*this)(0.0, 2.0 * kPi), r = std::sqrt(1.0 - z * z);
-    return {r * std::cos(phi), r * std::sin(phi), z};
+using Uniform = testing::PortableUniform;
   }
 
  private:

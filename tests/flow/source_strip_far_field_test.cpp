@@ -19,6 +19,7 @@
 #include "engine/flow/source_strip.hpp"
 #include "engine/flow/source_strip_far_field.hpp"
 #include "engine/flow/source_strip_field.hpp"
+#include "tests/flow/portable_uniform.hpp"
 
 namespace storesep::flow {
 namespace {
@@ -26,22 +27,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
-class Uniform {
- public:
-  explicit Uniform(std::uint64_t seed) : engine_(seed) {}
-  double operator()(double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-  }
-  Vec3 Direction() {
-    for (;;) {
-      const Vec3 d((*this)(-1, 1), (*this)(-1, 1), (*this)(-1, 1));
-      if (d.squaredNorm() > 1e-4 && d.squaredNorm() <= 1.0) return d.normalized();
-    }
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
+using Uniform = testing::PortableUniform;
 
 // Shapes the engine lays out and harder ones: a swept wing strip (parallelogram), a tapered
 // wing strip like the reference wing's (trapezoid, Jacobian varying spanwise), a pylon strip, a

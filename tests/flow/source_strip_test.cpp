@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/flow/source_strip_report.hpp"
+#include "tests/flow/portable_uniform.hpp"
 
 namespace storesep::flow {
 namespace {
@@ -23,16 +24,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
-class Uniform {
- public:
-  explicit Uniform(std::uint64_t seed) : engine_(seed) {}
-  double operator()(double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
+using Uniform = testing::PortableUniform;
 
 double Integrate(const std::function<double(double)>& f, double a, double b, double tol = 1e-12) {
   return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(f, a, b, 15, tol);

@@ -13,6 +13,7 @@
 #include "engine/geometry/wing_geometry.hpp"
 #include "engine/config/config_reader.hpp"
 #include "engine/config/json_file.hpp"
+#include "tests/trajectory/bundled_configs.hpp"
 #include "engine/trajectory/simulate.hpp"
 #include "engine/trajectory/trajectory_clearance.hpp"
 
@@ -20,20 +21,11 @@ namespace storesep::trajectory {
 namespace {
 
 using nlohmann::json;
-const std::filesystem::path kConfigs = std::filesystem::path(STORESEP_SOURCE_DIR) / "configs";
+using testing::kConfigs;
 constexpr double kFoot = units::kMetresPerFoot;
 
-json Bundled(const std::string& name) {
-  std::vector<std::string> errors;
-  return *config::ReadJsonFile(kConfigs / name, name, errors);
-}
-
-config::Configuration Parse(const json& document) {
-  config::Diagnostics diagnostics;
-  config::Configuration config = config::ParseConfiguration(document, diagnostics);
-  EXPECT_TRUE(diagnostics.Empty()) << diagnostics.Format("test").front();
-  return config;
-}
+using testing::Bundled;
+using testing::Parse;
 
 /// Gap between the pylon's tip and the released store's top at carriage (the configs round the
 /// store's position to 1e-3 ft; the pylon tip follows from the wing thickness).

@@ -12,25 +12,17 @@
 #include "engine/common/units.hpp"
 #include "engine/config/config_reader.hpp"
 #include "engine/config/json_file.hpp"
+#include "tests/trajectory/bundled_configs.hpp"
 
 namespace storesep::trajectory {
 namespace {
 
 using nlohmann::json;
-const std::filesystem::path kConfigs = std::filesystem::path(STORESEP_SOURCE_DIR) / "configs";
+using testing::kConfigs;
 constexpr double kG = units::kStandardGravity_mps2;
 
-json Bundled(const std::string& name) {
-  std::vector<std::string> errors;
-  return *config::ReadJsonFile(kConfigs / name, name, errors);
-}
-
-config::Configuration Parse(const json& document) {
-  config::Diagnostics diagnostics;
-  config::Configuration config = config::ParseConfiguration(document, diagnostics);
-  EXPECT_TRUE(diagnostics.Empty()) << diagnostics.Format("test").front();
-  return config;
-}
+using testing::Bundled;
+using testing::Parse;
 
 /// The store alone in air so thin that its loads vanish: a ballistic body (level flight, g down).
 json Vacuum(json document) {
