@@ -24,14 +24,25 @@ ClearanceTracker::ClearanceTracker(const AirframeClearanceModel& model, const Cl
       minima_(model.Components().size()),
       last_(model.Components().size()) {}
 
-bool ClearanceTracker::Counts(std::size_t component, double t_s, const StorePose& pose) const {
+bool ClearanceTracker::IsCarrying(std::size_t component) const {
   const auto& carrying = model_.CarryingComponents();
-  if (std::find(carrying.begin(), carrying.end(), component) == carrying.end()) return true;
+  return std::find(carrying.begin(), carrying.end(), component) != carrying.end();
+}
+
+void ClearanceTracker::LatchTravel(std::size_t component, double t_s) {
+  if (options_.stroke_exclusion.rule == StrokeExclusion::Rule::kTravel && IsCarrying(component)) {
+    travel_reached_s_ = std::min(travel_reached_s_, t_s);
+  }
+}
+
+bool ClearanceTracker::Counts(std::size_t component, double t_s, const StorePose& pose) const {
+  if (!IsCarrying(component)) return true;
   switch (options_.stroke_exclusion.rule) {
     case StrokeExclusion::Rule::kNone: return true;
     case StrokeExclusion::Rule::kUntilEndOfStroke: return t_s >= stroke_end_s_;
     case StrokeExclusion::Rule::kTravel:
-      return (pose.p_AO_A - p_AO_carriage_A_).dot(ejector_direction_A_) >= options_.stroke_exclusion.travel_m;
+      return t_s >= travel_reached_s_ ||
+             (pose.p_AO_A - p_AO_carriage_A_).dot(ejector_direction_A_) >= options_.stroke_exclusion.travel_m;
   }
   return true;
 }
@@ -52,6 +63,7 @@ std::optional<Contact> ClearanceTracker::Start(double t_s, const StorePose& pose
   for (std::size_t c = 0; c < minima_.size(); ++c) {
     last_[c].valid = false;
     if (!Counts(c, t_s, pose)) continue;
+    LatchTravel(c, t_s);
     const StoreSurfaceDistance d = Distance(c, pose);
     Offer(c, t_s, d);
     last_[c] = {true, t_s, d.signed_distance_m, d.rate_mps};
@@ -61,7 +73,11 @@ std::optional<Contact> ClearanceTracker::Start(double t_s, const StorePose& pose
 }
 
 std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const PoseAt& pose_at) {
-  const StorePose pose1 = pose_at(t1_s);
+  const StorePose pose0 = pose_at(t0_s), pose1 = pose_at(t1_s);
+  // No store point moves farther than this during the step: the faster end's speed bound, with a
+  // quarter more for the change of speed inside an accepted step.
+  const double travel_bound_m =
+      1.25 * std::max(model_.Store().MaxPointSpeed(pose0), model_.Store().MaxPointSpeed(pose1)) * (t1_s - t0_s);
   std::optional<Contact> earliest;
   // Distances found in this step count only up to a contact inside it: held until the step is done.
   struct Found {
@@ -81,7 +97,7 @@ std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const Po
     // Where the component starts to count, if inside the step (the stroke exclusion ending there):
     // the distance at that moment belongs to the trajectory and may be its minimum.
     double t_start = t0_s;
-    if (!Counts(c, t0_s, pose_at(t0_s))) {
+    if (!Counts(c, t0_s, pose0)) {
       double lo = t0_s, hi = t1_s;
       for (int i = 0; i < kContactBisections && hi - lo > 1e-14; ++i) {
         const double mid = 0.5 * (lo + hi);
@@ -89,11 +105,13 @@ std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const Po
       }
       t_start = hi;
     }
-    // A component that was not closing at the step's start, cannot come closer than its recorded
-    // minimum and cannot reach the contact margin needs no exact distance this step.
+    LatchTravel(c, t_start);
+    // A component that was not closing at the step's start and that no store point can reach
+    // within the step closer than its recorded minimum or the contact margin (its lower bound at
+    // the step's end, less the farthest any store point moves) needs no exact distance this step.
     const bool same_start = previous.valid && previous.t_s == t_start;
     const bool closing = same_start && previous.rate_mps < 0.0;
-    const double bound = model_.Store().LowerBound(components[c].surface->Bounds(), pose1);
+    const double bound = model_.Store().LowerBound(components[c].surface->Bounds(), pose1) - travel_bound_m;
     if (!closing && bound > std::max(minima_[c].distance_m, options_.contact_margin_m)) continue;
 
     const StoreSurfaceDistance d1 = Distance(c, pose1);

@@ -72,6 +72,9 @@ class ClearanceTracker {
     double distance_m = 0.0;
     double rate_mps = 0.0;
   };
+  bool IsCarrying(std::size_t component) const;
+  /// For kTravel: a carrying component counting at t_s means the travel was reached by then.
+  void LatchTravel(std::size_t component, double t_s);
   bool Counts(std::size_t component, double t_s, const StorePose& pose) const;
   StoreSurfaceDistance Distance(std::size_t component, const StorePose& pose) const;
   void Offer(std::size_t component, double t_s, const StoreSurfaceDistance& d);
@@ -83,6 +86,9 @@ class ClearanceTracker {
   Vec3 p_AO_carriage_A_;
   Vec3 ejector_direction_A_;
   double stroke_end_s_ = std::numeric_limits<double>::infinity();
+  /// For kTravel: when the store first travelled the excluded distance. The carrying components
+  /// count from then on, even if the store comes back towards them.
+  double travel_reached_s_ = std::numeric_limits<double>::infinity();
   std::vector<ComponentMinimum> minima_;
   std::vector<LastEvaluation> last_;
   mutable long evaluations_ = 0;

@@ -243,4 +243,12 @@ double StoreSurface::LowerBound(const Aabb& box_A, const StorePose& pose) const 
   return bound;
 }
 
+double StoreSurface::MaxPointSpeed(const StorePose& pose) const {
+  double reach = 0.0;
+  for (const auto* spheres : {&spheres_, &fin_spheres_}) {
+    for (const BoundingSphere& sphere : *spheres) reach = std::max(reach, sphere.center_B.norm() + sphere.radius_m);
+  }
+  return pose.v_AO_A.norm() + pose.w_AB_B.norm() * reach;
+}
+
 }  // namespace storesep::clearance

@@ -60,6 +60,9 @@ class StoreSurface {
 
   /// A lower bound on DistanceTo(surface) from bounding spheres of the store and the surface's box.
   double LowerBound(const Aabb& box_A, const StorePose& pose) const;
+  /// An upper bound on the speed of any store point (m/s): |v| + |omega| times the largest
+  /// distance of a bounding sphere's far side from the moment center.
+  double MaxPointSpeed(const StorePose& pose) const;
 
   const std::vector<FinPlate>& Fins() const { return fins_; }
   /// Store point at axial station s (aft of the nose), radius r, on the unit radial direction, in B.

@@ -109,5 +109,47 @@ TEST(ClearanceTracker, TravelRuleCountsFromTheGivenTravel) {
   EXPECT_NEAR(tracker.Minima()[0].t_s, 0.15, 1e-12);
 }
 
+TEST(ClearanceTracker, TravelRuleKeepsCountingWhenTheStoreComesBack) {
+  // Up from the plane (H = 0.2 + 2 t - 5 t^2, peak 0.4 m at t = 0.2) past the 0.15 m of travel
+  // (reached at t = 0.1), then back down onto it: contact with the 0.01 m margin where
+  // H = R + 0.01, t = (2 + sqrt 1.8) / 10, although the travel there is only 0.11 m.
+  const AirframeClearanceModel model = PlaneAndSphere(true);
+  ClearanceOptions options;
+  options.stroke_exclusion = {StrokeExclusion::Rule::kTravel, 0.15};
+  options.contact_margin_m = 0.01;
+  const Parabola motion{0.2, -2.0, -10.0};
+  ClearanceTracker tracker(model, options, motion(0.0).p_AO_A, -Vec3::UnitZ());
+  EXPECT_FALSE(tracker.Start(0.0, motion(0.0)));
+  std::optional<Contact> contact;
+  for (double t = 0.0; t < 0.5 && !contact; t += 0.05) contact = tracker.Step(t, t + 0.05, motion);
+  ASSERT_TRUE(contact);
+  EXPECT_NEAR(contact->t_s, (2.0 + std::sqrt(1.8)) / 10.0, 1e-9);
+}
+
+TEST(ClearanceTracker, ADipInsideALongStepAfterASkippedOneIsFound) {
+  // d(t) = 0.95 - 0.9 cos(2 pi t) - 0.02 t: 0.05 at the start, far away at t = 0.5, and back to
+  // its true minimum 0.029994 at t = 1.00056. The component is skipped in the step [0.45, 0.55]
+  // (its bound is far above the recorded 0.05), so in the long step [0.55, 1.45] nothing at the
+  // step's start says it is closing, and its bounds at both ends are far above 0.05: only the
+  // distance the store can travel within the step keeps it from being skipped again.
+  const AirframeClearanceModel model = PlaneAndSphere(false);
+  const auto height = [](double t) { return kRadius + 0.95 - 0.9 * std::cos(2.0 * M_PI * t) - 0.02 * t; };
+  const auto rate = [](double t) { return 0.9 * 2.0 * M_PI * std::sin(2.0 * M_PI * t) - 0.02; };
+  const auto motion = [&](double t) {
+    StorePose pose;
+    pose.p_AO_A = Vec3(0.0, 0.0, -height(t));
+    pose.v_AO_A = Vec3(0.0, 0.0, -rate(t));
+    return pose;
+  };
+  ClearanceTracker tracker(model, {}, Vec3::Zero(), Vec3::UnitZ());
+  tracker.SetStrokeEnded(0.0);
+  ASSERT_FALSE(tracker.Start(0.0, motion(0.0)));
+  for (const auto& [t0, t1] : {std::pair{0.0, 0.45}, {0.45, 0.55}, {0.55, 1.45}}) ASSERT_FALSE(tracker.Step(t0, t1, motion));
+  const ComponentMinimum& m = tracker.Minima()[0];
+  const double t_min = 1.0 + std::asin(0.02 / (0.9 * 2.0 * M_PI)) / (2.0 * M_PI);
+  EXPECT_NEAR(m.t_s, t_min, 1e-4);
+  EXPECT_NEAR(m.distance_m, height(t_min) - kRadius, 1e-6);
+}
+
 }  // namespace
 }  // namespace storesep::clearance

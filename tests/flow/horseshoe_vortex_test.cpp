@@ -39,11 +39,6 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
 using Uniform = testing::PortableUniform;
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
 
 using Integrand = std::function<double(double)>;
 

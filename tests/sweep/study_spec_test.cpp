@@ -14,7 +14,8 @@ using testing::ScratchFolder;
 using testing::WriteSpec;
 
 std::vector<std::string> ErrorsOf(const json& spec) {
-  const auto folder = ScratchFolder("spec_errors");
+  // One folder per test: ctest runs the tests of this file as parallel processes.
+  const auto folder = ScratchFolder(std::string("spec_errors_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   return LoadStudySpec(WriteSpec(folder, spec), "studies/x.json").errors;
 }
 
