@@ -43,20 +43,12 @@ StudyPlan BenchPlan(int samples) {
   return PlanStudy(*load.spec);
 }
 
-// Arguments: threads, synthetic work per run in microseconds (a stand-in for the trajectory's cost).
-void BM_ExecutorFreeFall(benchmark::State& state) {
-  const int threads = static_cast<int>(state.range(0));
-  const auto work = std::chrono::microseconds(state.range(1));
-  static const StudyPlan plan = BenchPlan(2000);
-  static const auto flow = BuildAirframeFlow(*MaterializeRun(plan, plan.runs[0]).configuration);
-  const FlowBuilder shared = [](const config::Configuration&, std::shared_ptr<const flow::WingPylonSolution>) { return flow; };
-  const RunFunctionFactory make_run = [work] {
-    return RunFunction([work](const config::Configuration& c, const flow::AirframeFlow& f) {
-      const auto until = std::chrono::steady_clock::now() + work;
-      while (std::chrono::steady_clock::now() < until) {
-      }
-      return FreeFallTrajectory(c, f);
-    });
+// Executes every run of `plan` on `threads` threads per benchmark iteration, all on one AirframeFlow
+// built once per plan (the trajectory cost, not the flow build), and reports runs per second.
+void ExecuteOnOneFlow(benchmark::State& state, const StudyPlan& plan, const RunFunctionFactory& make_run, int threads) {
+  const auto flow = BuildAirframeFlow(*MaterializeRun(plan, plan.runs[0]).configuration);
+  const FlowBuilder shared = [flow](const config::Configuration&, std::shared_ptr<const flow::WingPylonSolution>) {
+    return flow;
   };
   NullSink sink;
   ExecutorOptions options;
@@ -66,6 +58,22 @@ void BM_ExecutorFreeFall(benchmark::State& state) {
   state.counters["runs_per_s"] =
       benchmark::Counter(static_cast<double>(plan.runs.size()) * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate);
+}
+
+// Arguments: threads, synthetic work per run in microseconds (a stand-in for the trajectory's cost).
+void BM_ExecutorFreeFall(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const auto work = std::chrono::microseconds(state.range(1));
+  static const StudyPlan plan = BenchPlan(2000);
+  const RunFunctionFactory make_run = [work] {
+    return RunFunction([work](const config::Configuration& c, const flow::AirframeFlow& f) {
+      const auto until = std::chrono::steady_clock::now() + work;
+      while (std::chrono::steady_clock::now() < until) {
+      }
+      return FreeFallTrajectory(c, f);
+    });
+  };
+  ExecuteOnOneFlow(state, plan, make_run, threads);
 }
 BENCHMARK(BM_ExecutorFreeFall)->Args({1, 0})->Args({2, 0})->Args({1, 500})->Args({2, 500})->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -78,22 +86,13 @@ void BM_FinnedMonteCarlo(benchmark::State& state) {
     p.spec.base_document["trajectory"]["end_time_s"] = 0.3;
     return p;
   }();
-  static const auto flow = BuildAirframeFlow(*MaterializeRun(plan, plan.runs[0]).configuration);
-  const FlowBuilder shared = [](const config::Configuration&, std::shared_ptr<const flow::WingPylonSolution>) { return flow; };
   const RunFunctionFactory make_run = [] {
     auto workspace = std::make_shared<trajectory::TrajectoryWorkspace>();
     return RunFunction([workspace](const config::Configuration& c, const flow::AirframeFlow& f) {
       return trajectory::SimulateTrajectory(f, trajectory::MakeStoreCase(c), *workspace);
     });
   };
-  NullSink sink;
-  ExecutorOptions options;
-  options.threads = threads;
-  for (auto _ : state) ExecuteRuns(plan, {}, make_run, shared, sink, options);
-  benchmark::DoNotOptimize(sink.checksum_);
-  state.counters["runs_per_s"] =
-      benchmark::Counter(static_cast<double>(plan.runs.size()) * static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate);
+  ExecuteOnOneFlow(state, plan, make_run, threads);
 }
 BENCHMARK(BM_FinnedMonteCarlo)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
