@@ -1,34 +1,38 @@
 #!/usr/bin/python3
 """Checks a storesep study results file against results_schema/hdf5_layout.md with h5py only:
-  check_results_file.py OUT.h5 [SPEC.json]
+  check_results_file.py OUT.h5 [SPEC.json] [--storesep PROGRAM]
+The per-run fields, history channels, statuses, verdicts and root attributes come from
+`storesep schema results --json` (their one definition, sweep/result_fields.hpp); PROGRAM defaults
+to $STORESEP, then build/tools/storesep of this checkout, then storesep on the PATH.
 Exit status 0 if it conforms, 1 otherwise (each problem printed)."""
 import json
 import math
+import os
+import shutil
+import subprocess
 import sys
 
 import h5py
 import numpy as np
 
-STATUSES = {"reached_end_time", "cleared", "collision", "nonfinite_state", "step_too_small", "invalid_input",
-            "internal_error"}
-# group -> {dataset: (kind, units or None for "any")}; kind: f float64, i int64, u uint64, s string
-RUNS = {
-    "sweep_point": ("i", "1"), "sample": ("i", "1"), "seed": ("u", "1"), "cache_key": ("s", ""),
-    "flow_index": ("i", "1"), "status": ("s", ""), "message": ("s", ""), "t_end_s": ("f", "s"),
-    "derivative_evaluations": ("i", "1"), "accepted_steps": ("i", "1"), "end_of_stroke_reached": ("i", "1"),
-    "end_of_stroke_t_s": ("f", "s"), "end_of_stroke_w_mps": ("f", "m/s"), "end_of_stroke_q_radps": ("f", "rad/s"),
-    "max_abs_dtheta_rad": ("f", "rad"), "max_abs_dpsi_rad": ("f", "rad"), "max_abs_dphi_rad": ("f", "rad"),
-    "max_abs_q_radps": ("f", "rad/s"), "max_abs_r_radps": ("f", "rad/s"), "time_valid_length": ("i", "1"),
-    "miss_distance_m": ("f", "m"), "miss_t_s": ("f", "s"), "miss_component": ("s", ""),
-    "collision_component": ("s", ""), "collision_t_s": ("f", "s"), "verdict": ("s", ""),
-    "first_failed_criterion": ("s", ""),
-}
-FLOWS = {"mach": ("f", "1"), "alpha_deg": ("f", "deg"), "released_store": ("s", ""), "cache_key": ("s", ""),
-         "config_json": ("s", ""), "run_count": ("i", "1")}
-ROOT_ATTRS = ["format", "format_version", "storesep_version", "build_type", "run_function", "study_name", "spec_hash",
-              "spec_json", "base_config", "base_config_json", "criteria_json", "unit_system", "output_interval_s",
-              "run_count"]
-KINDS = {"f": np.dtype("<f8"), "i": np.dtype("<i8"), "u": np.dtype("<u8")}
+KINDS = {"float64": np.dtype("<f8"), "int64": np.dtype("<i8"), "uint64": np.dtype("<u8")}
+
+
+def storesep_program(arguments):
+    if "--storesep" in arguments:
+        return arguments[arguments.index("--storesep") + 1]
+    if os.environ.get("STORESEP"):
+        return os.environ["STORESEP"]
+    local = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "tools", "storesep")
+    return local if os.path.exists(local) else shutil.which("storesep")
+
+
+def load_schema(program):
+    if not program:
+        sys.exit("check_results_file.py: no storesep program to read the schema from (give --storesep PROGRAM)")
+    return json.loads(subprocess.run([program, "schema", "results", "--json"], check=True, capture_output=True,
+                                     text=True).stdout)
+
 
 problems = []
 
@@ -38,7 +42,7 @@ def fail(message):
 
 
 def kind_ok(dataset, kind):
-    if kind == "s":
+    if kind == "string":
         return h5py.check_string_dtype(dataset.dtype) is not None
     return dataset.dtype == KINDS[kind]
 
@@ -63,24 +67,32 @@ def check_column(f, path, kind, units, n, dimension):
         fail(f"{path}: units {d.attrs['units']!r}, expected {units!r}")
     if scales_of(d) != [[dimension]]:
         fail(f"{path}: dimension scales {scales_of(d)}, expected [[{dimension!r}]]")
-    if kind != "s" and d.chunks is not None and d.compression != "gzip":
+    if kind != "string" and d.chunks is not None and d.compression != "gzip":
         fail(f"{path}: not gzip-compressed")
-    return d.asstr()[:] if kind == "s" else d[:]
+    return d.asstr()[:] if kind == "string" else d[:]
 
 
 def main():
-    f = h5py.File(sys.argv[1], "r")
-    spec = json.load(open(sys.argv[2])) if len(sys.argv) > 2 else None
-    for name in ROOT_ATTRS:
+    arguments = sys.argv[1:]
+    schema = load_schema(storesep_program(arguments))
+    if "--storesep" in arguments:
+        at = arguments.index("--storesep")
+        del arguments[at:at + 2]
+    runs_table = {row["name"]: (row["type"], row["unit"]) for row in schema["runs"]}
+    statuses = {row["name"] for row in schema["statuses"]}
+    finished = {row["name"] for row in schema["statuses"] if row["finished"]}
+    f = h5py.File(arguments[0], "r")
+    spec = json.load(open(arguments[1])) if len(arguments) > 1 else None
+    for name in schema["root_attributes"]:
         if name not in f.attrs:
             fail(f"root attribute {name} missing")
-    if f.attrs.get("format") != "storesep-study" or f.attrs.get("format_version") != 1:
-        fail("format is not storesep-study version 1")
+    if f.attrs.get("format") != schema["format"] or f.attrs.get("format_version") != schema["format_version"]:
+        fail(f"format is not {schema['format']} version {schema['format_version']}")
     json.loads(f.attrs["spec_json"])
     json.loads(f.attrs["base_config_json"])
     json.loads(f.attrs["criteria_json"])
     n = int(f.attrs["run_count"])
-    for scale, kind, units in (("run", "i", "1"), ("time", "f", "s"), ("flow", "i", "1")):
+    for scale in ("run", "time", "flow"):
         if scale not in f or not h5py.h5ds.is_scale(f[scale].id):
             fail(f"/{scale} is not a dimension scale")
     if not np.array_equal(f["run"][:], np.arange(n)):
@@ -89,19 +101,28 @@ def main():
     dt = float(f.attrs["output_interval_s"])
     if not np.allclose(t, np.arange(len(t)) * dt, rtol=0, atol=1e-12):
         fail("/time is not k * output_interval_s")
-    columns = {k: check_column(f, "runs/" + k, kind, units, n, "run") for k, (kind, units) in RUNS.items()}
+    columns = {k: check_column(f, "runs/" + k, kind, units, n, "run") for k, (kind, units) in runs_table.items()}
+    for name in f["runs"].keys():
+        if name not in runs_table:
+            fail(f"runs/{name}: not a field of the schema")
     n_flow = len(f["flow"][:])
-    for k, (kind, units) in FLOWS.items():
-        check_column(f, "flows/" + k, kind, units, n_flow, "flow")
+    for row in schema["flows"]:
+        check_column(f, "flows/" + row["name"], row["type"], row["unit"], n_flow, "flow")
     status = columns["status"]
-    if status is not None and not set(status) <= STATUSES:
-        fail(f"unknown statuses {set(status) - STATUSES}")
-    # Clearance: a verdict for runs with a clearance model, a miss distance with its component,
-    # and a collision component exactly for the runs whose status is collision.
+    if status is not None and not set(status) <= statuses:
+        fail(f"unknown statuses {set(status) - statuses}")
+    # Verdicts: never safe for a run that did not finish (undetermined, always); safe or unsafe
+    # or empty (nothing to clear) for finished runs. A miss distance with its component, and a
+    # collision component exactly for the runs whose status is collision.
     verdict, miss, component = columns["verdict"], columns["miss_distance_m"], columns["miss_component"]
     if verdict is not None and status is not None:
-        if not set(verdict) <= {"safe", "unsafe", ""} or set(verdict[status == "invalid_input"]) - {""}:
-            fail(f"verdict must be safe, unsafe or empty (always empty for invalid_input): {set(verdict)}")
+        done = np.isin(status, sorted(finished))
+        if not set(verdict) <= set(schema["verdicts"]):
+            fail(f"unknown verdicts {set(verdict) - set(schema['verdicts'])}")
+        if np.any(verdict[~done] != "undetermined"):
+            fail("a run that did not finish must have the verdict undetermined")
+        if np.any(verdict[done] == "undetermined"):
+            fail("a finished run's verdict is safe, unsafe or empty, never undetermined")
         failed_first = columns["first_failed_criterion"]
         if failed_first is not None and np.any((verdict == "unsafe") != (failed_first != "")):
             fail("first_failed_criterion must be set exactly for unsafe runs")
@@ -116,7 +137,7 @@ def main():
     # Inputs: one column per axis and dispersion of the spec.
     inputs = f["inputs"]
     for name, d in inputs.items():
-        kind = "s" if h5py.check_string_dtype(d.dtype) else "f"
+        kind = "string" if h5py.check_string_dtype(d.dtype) else "float64"
         check_column(f, "inputs/" + name, kind, None, n, "run")
         for attribute in ("source", "target", "unit_system"):
             if attribute not in d.attrs:
@@ -143,8 +164,11 @@ def main():
         if d.dtype != np.dtype("<f8") or d.shape != (n, len(t)):
             fail(f"{path}: {d.dtype} {d.shape}, expected float64 ({n}, {len(t)})")
             continue
+        units = {c["name"]: c["unit"] for c in schema["history_channels"]}
         if "units" not in d.attrs:
             fail(f"{path}: no units attribute")
+        elif name in units and d.attrs["units"] != units[name]:
+            fail(f"{path}: units {d.attrs['units']!r}, the channel's are {units[name]!r}")
         if scales_of(d) != [["run"], ["time"]]:
             fail(f"{path}: dimension scales {scales_of(d)}")
         if d.compression != "gzip" or not d.shuffle:
@@ -158,12 +182,12 @@ def main():
             if not np.all(np.isnan(row[valid[run]:])):
                 fail(f"{path}: run {run} has values after its valid length")
                 break
-            if status[run] in ("reached_end_time", "cleared", "collision") and valid[run] > 0 and np.isnan(row[0]):
+            if status[run] in finished and valid[run] > 0 and np.isnan(row[0]):
                 fail(f"{path}: run {run} has no first sample")
                 break
     for line in problems:
         print("FAIL:", line)
-    print(f"{sys.argv[1]}: {n} runs, {len(t)} times, {len(f['history'])} channels, {n_flow} flows; {len(problems)} problems")
+    print(f"{arguments[0]}: {n} runs, {len(t)} times, {len(f['history'])} channels, {n_flow} flows; {len(problems)} problems")
     return 1 if problems else 0
 
 

@@ -14,8 +14,9 @@
 namespace storesep::sweep {
 namespace {
 
-constexpr char kMagic[8] = {'S', 'S', 'E', 'P', 'L', 'O', 'G', '2'};
-constexpr std::size_t kHeaderBytes = 8 + 8 + 8 + 8;  // magic, spec hash, run count, header hash
+// Version 3: records hold the rows of sweep/result_fields.hpp, and the header that table's signature.
+constexpr char kMagic[8] = {'S', 'S', 'E', 'P', 'L', 'O', 'G', '3'};
+constexpr std::size_t kHeaderBytes = 8 * 5;  // magic, spec hash, run count, table signature, header hash
 constexpr std::uint64_t kRecordMagic = 0x52554e5245434f52ull;  // "RUNRECOR"
 constexpr std::size_t kRecordOverhead = 8 * 4;                  // magic, run id, size, hash
 constexpr std::uint64_t kMaxPayload = std::uint64_t{1} << 34;
@@ -82,83 +83,62 @@ class Decoder {
   std::size_t at_ = 0;
 };
 
-void EncodeResult(const trajectory::TrajectoryResult& r, std::vector<unsigned char>& out) {
-  Encoder e(out);
-  e.Put<std::int32_t>(static_cast<std::int32_t>(r.status));
-  e.PutString(r.message);
-  e.Put(r.t_end_s);
-  e.Put<std::int32_t>(r.derivative_evaluations);
-  e.Put<std::int32_t>(r.accepted_steps);
-  e.Put<std::uint8_t>(r.end_of_stroke.reached ? 1 : 0);
-  e.Put(r.end_of_stroke.t_s);
-  e.Put(r.end_of_stroke.w_mps);
-  e.Put(r.end_of_stroke.q_radps);
-  e.Put(r.maxima.max_abs_dtheta_rad);
-  e.Put(r.maxima.max_abs_dpsi_rad);
-  e.Put(r.maxima.max_abs_dphi_rad);
-  e.Put(r.maxima.max_abs_q_radps);
-  e.Put(r.maxima.max_abs_r_radps);
-  // The clearance summary as the results file stores it (per-component details stay out).
-  const trajectory::ClearanceSummary& c = r.clearance;
-  e.Put<std::uint8_t>(c.evaluated ? 1 : 0);
-  e.Put(c.min_distance_m);
-  e.Put(c.t_min_s);
-  e.PutString(c.nearest_component);
-  e.Put<std::uint8_t>(c.collision ? 1 : 0);
-  e.PutString(c.collision_component);
-  e.Put(c.collision_t_s);
-  e.Put<std::uint8_t>(c.verdict.safe ? 1 : 0);
-  e.PutString(c.verdict.first_failed);
-  e.PutDoubles(r.history.t_s);
-  e.Put<std::uint64_t>(r.history.channels.size());
-  for (const auto& channel : r.history.channels) {
-    e.PutString(channel.name);
-    e.PutString(channel.unit);
-    e.PutDoubles(channel.values);
+void EncodeField(Encoder& e, FieldType type, const FieldValue& value) {
+  switch (type) {
+    case FieldType::kFloat64: e.Put(std::get<double>(value)); return;
+    case FieldType::kInt64: e.Put(std::get<std::int64_t>(value)); return;
+    case FieldType::kUInt64: e.Put(std::get<std::uint64_t>(value)); return;
+    case FieldType::kString: e.PutString(std::get<std::string>(value)); return;
   }
 }
 
-trajectory::TrajectoryResult DecodeResult(const unsigned char* data, std::size_t size) {
+FieldValue DecodeField(Decoder& d, FieldType type) {
+  switch (type) {
+    case FieldType::kFloat64: return d.Get<double>();
+    case FieldType::kInt64: return d.Get<std::int64_t>();
+    case FieldType::kUInt64: return d.Get<std::uint64_t>();
+    case FieldType::kString: return d.GetString();
+  }
+  throw std::logic_error("unknown field type");
+}
+
+void EncodeRecord(const trajectory::TrajectoryResult& r, const std::vector<std::string>& channels,
+                  std::vector<unsigned char>& out) {
+  Encoder e(out);
+  const auto fields = TrajectoryResultFields();
+  for (const ResultField& field : fields) EncodeField(e, field.type, field.read(r));
+  e.PutDoubles(r.history.t_s);
+  std::vector<const trajectory::Channel*> kept;
+  for (const std::string& name : channels) {
+    if (const trajectory::Channel* channel = r.history.Find(name)) kept.push_back(channel);
+  }
+  e.Put<std::uint64_t>(kept.size());
+  for (const trajectory::Channel* channel : kept) {
+    e.PutString(channel->name);
+    e.PutString(channel->unit);
+    e.PutDoubles(channel->values);
+  }
+}
+
+LoggedRun DecodeRecord(std::uint64_t run_id, const unsigned char* data, std::size_t size) {
   Decoder d(data, size);
-  trajectory::TrajectoryResult r;
-  r.status = static_cast<trajectory::TrajectoryStatus>(d.Get<std::int32_t>());
-  r.message = d.GetString();
-  r.t_end_s = d.Get<double>();
-  r.derivative_evaluations = d.Get<std::int32_t>();
-  r.accepted_steps = d.Get<std::int32_t>();
-  r.end_of_stroke.reached = d.Get<std::uint8_t>() != 0;
-  r.end_of_stroke.t_s = d.Get<double>();
-  r.end_of_stroke.w_mps = d.Get<double>();
-  r.end_of_stroke.q_radps = d.Get<double>();
-  r.maxima.max_abs_dtheta_rad = d.Get<double>();
-  r.maxima.max_abs_dpsi_rad = d.Get<double>();
-  r.maxima.max_abs_dphi_rad = d.Get<double>();
-  r.maxima.max_abs_q_radps = d.Get<double>();
-  r.maxima.max_abs_r_radps = d.Get<double>();
-  trajectory::ClearanceSummary& c = r.clearance;
-  c.evaluated = d.Get<std::uint8_t>() != 0;
-  c.min_distance_m = d.Get<double>();
-  c.t_min_s = d.Get<double>();
-  c.nearest_component = d.GetString();
-  c.collision = d.Get<std::uint8_t>() != 0;
-  c.collision_component = d.GetString();
-  c.collision_t_s = d.Get<double>();
-  c.verdict.safe = d.Get<std::uint8_t>() != 0;
-  c.verdict.first_failed = d.GetString();
-  r.history.t_s = d.GetDoubles();
+  LoggedRun run;
+  run.run_id = run_id;
+  for (const ResultField& field : TrajectoryResultFields()) run.fields.push_back(DecodeField(d, field.type));
+  run.history.t_s = d.GetDoubles();
   const auto channels = d.Get<std::uint64_t>();
   for (std::uint64_t i = 0; i < channels; ++i) {
     trajectory::Channel channel;
     channel.name = d.GetString();
     channel.unit = d.GetString();
     channel.values = d.GetDoubles();
-    r.history.channels.push_back(std::move(channel));
+    run.history.channels.push_back(std::move(channel));
   }
-  return r;
+  return run;
 }
 
-std::uint64_t HeaderHash(std::uint64_t spec_hash, std::uint64_t run_count) {
-  return HashBytes(&run_count, 8, HashBytes(&spec_hash, 8, HashBytes(kMagic, 8)));
+std::uint64_t HeaderHash(std::uint64_t spec_hash, std::uint64_t run_count, std::uint64_t table_signature) {
+  return HashBytes(&table_signature, 8, HashBytes(&run_count, 8, HashBytes(&spec_hash, 8, HashBytes(kMagic, 8))));
 }
 
 void WriteAll(int fd, const unsigned char* data, std::size_t size, const std::filesystem::path& path) {
@@ -180,15 +160,25 @@ std::optional<LogIndex> IndexCompletionLog(const std::filesystem::path& path) {
   if (!in) return std::nullopt;
   LogIndex index;
   unsigned char header[kHeaderBytes];
-  if (!in.read(reinterpret_cast<char*>(header), kHeaderBytes) || std::memcmp(header, kMagic, 8) != 0) {
+  if (!in.read(reinterpret_cast<char*>(header), 7) || std::memcmp(header, kMagic, 7) != 0) {
     throw std::runtime_error(path.string() + ": not a storesep completion log");
   }
-  std::uint64_t header_hash = 0;
+  if (!in.read(reinterpret_cast<char*>(header) + 7, kHeaderBytes - 7) || header[7] != static_cast<unsigned char>(kMagic[7])) {
+    throw std::runtime_error(path.string() + ": a completion log of another storesep version (" +
+                             std::string(reinterpret_cast<const char*>(header), 8) + ", this build writes " +
+                             std::string(kMagic, 8) + "); finish it with that version or remove it");
+  }
+  std::uint64_t table_signature = 0, header_hash = 0;
   std::memcpy(&index.spec_hash, header + 8, 8);
   std::memcpy(&index.run_count, header + 16, 8);
-  std::memcpy(&header_hash, header + 24, 8);
-  if (header_hash != HeaderHash(index.spec_hash, index.run_count)) {
+  std::memcpy(&table_signature, header + 24, 8);
+  std::memcpy(&header_hash, header + 32, 8);
+  if (header_hash != HeaderHash(index.spec_hash, index.run_count, table_signature)) {
     throw std::runtime_error(path.string() + ": damaged completion log header");
+  }
+  if (table_signature != ResultTableSignature()) {
+    throw std::runtime_error(path.string() + ": written by a storesep build with other result fields; finish it with "
+                             "that build or remove it");
   }
   index.offset_of_run.assign(index.run_count, -1);
   index.valid_bytes = kHeaderBytes;
@@ -214,7 +204,7 @@ std::optional<LogIndex> IndexCompletionLog(const std::filesystem::path& path) {
   return index;
 }
 
-RunOutcome ReadLoggedOutcome(std::istream& in, std::int64_t offset, const std::string& name) {
+LoggedRun ReadLoggedRun(std::istream& in, std::int64_t offset, const std::string& name) {
   in.clear();
   in.seekg(offset);
   std::uint64_t fields[3];
@@ -228,7 +218,7 @@ RunOutcome ReadLoggedOutcome(std::istream& in, std::int64_t offset, const std::s
   if (!in || hash != HashBytes(payload.data(), payload.size(), HashBytes(fields, sizeof fields))) {
     throw std::runtime_error(name + ": damaged record at byte " + std::to_string(offset));
   }
-  return {fields[1], DecodeResult(payload.data(), payload.size())};
+  return DecodeRecord(fields[1], payload.data(), payload.size());
 }
 
 CompletionLog::CompletionLog(const std::filesystem::path& path, std::uint64_t spec_hash, std::uint64_t run_count)
@@ -254,7 +244,8 @@ CompletionLog::CompletionLog(const std::filesystem::path& path, std::uint64_t sp
     for (char c : kMagic) e.Put(c);
     e.Put(spec_hash);
     e.Put(run_count);
-    e.Put(HeaderHash(spec_hash, run_count));
+    e.Put(ResultTableSignature());
+    e.Put(HeaderHash(spec_hash, run_count, ResultTableSignature()));
     WriteAll(fd_, header.data(), header.size(), path_);
     ::fsync(fd_);
     existing_.spec_hash = spec_hash;
@@ -276,9 +267,9 @@ CompletionLog::~CompletionLog() {
   }
 }
 
-void CompletionLog::Append(const RunOutcome& outcome) {
+void CompletionLog::Append(const RunOutcome& outcome, const std::vector<std::string>& channels) {
   std::vector<unsigned char> payload;
-  EncodeResult(outcome.result, payload);
+  EncodeRecord(outcome.result, channels, payload);
   const std::uint64_t fields[3] = {kRecordMagic, outcome.run_id, payload.size()};
   const std::uint64_t hash = HashBytes(payload.data(), payload.size(), HashBytes(fields, sizeof fields));
   Encoder e(buffer_);

@@ -6,7 +6,7 @@
 // power cut loses at most that second. A torn last record fails its length or checksum and is cut
 // off on reopening. Layout: results_schema/hdf5_layout.md, "Crash safety and resume".
 //
-// Thread safety: CompletionLog is used by the single writer thread only; ReadLoggedOutcome opens
+// Thread safety: CompletionLog is used by the single writer thread only; ReadLoggedRun opens
 // its own stream.
 
 #include <cstdint>
@@ -16,6 +16,7 @@
 #include <optional>
 #include <vector>
 
+#include "sweep/result_fields.hpp"
 #include "sweep/run_outcome.hpp"
 
 namespace storesep::sweep {
@@ -34,14 +35,23 @@ struct LogIndex {
 /// std::runtime_error if it is not a storesep log.
 std::optional<LogIndex> IndexCompletionLog(const std::filesystem::path& path);
 
-/// The outcome of the record at `offset` (from LogIndex) of the log open in `in`, named `name` in
-/// messages. Throws std::runtime_error if the record is damaged.
-RunOutcome ReadLoggedOutcome(std::istream& in, std::int64_t offset, const std::string& name);
+/// What a record holds: the run's result fields (sweep/result_fields.hpp, in table order) and the
+/// time history of the channels the study keeps.
+struct LoggedRun {
+  std::uint64_t run_id = 0;
+  ResultRow fields;
+  trajectory::TimeHistory history;
+};
+
+/// The record at `offset` (from LogIndex) of the log open in `in`, named `name` in messages.
+/// Throws std::runtime_error if the record is damaged.
+LoggedRun ReadLoggedRun(std::istream& in, std::int64_t offset, const std::string& name);
 
 class CompletionLog {
  public:
   /// Creates the log, or reopens one for the same study and cuts off a torn tail.
-  /// Throws std::runtime_error if an existing log belongs to another spec hash or run count.
+  /// Throws std::runtime_error if an existing log belongs to another spec hash or run count, or
+  /// was written with another result-field table.
   CompletionLog(const std::filesystem::path& path, std::uint64_t spec_hash, std::uint64_t run_count);
   CompletionLog(const CompletionLog&) = delete;
   CompletionLog& operator=(const CompletionLog&) = delete;
@@ -49,7 +59,8 @@ class CompletionLog {
 
   /// Runs already logged when the log was opened.
   const LogIndex& Existing() const { return existing_; }
-  void Append(const RunOutcome& outcome);
+  /// Logs the outcome's result fields and the channels of its history named in `channels`.
+  void Append(const RunOutcome& outcome, const std::vector<std::string>& channels);
   /// Hands buffered records to the kernel; fsyncs if `sync` or a second has passed since the last.
   void Flush(bool sync);
 

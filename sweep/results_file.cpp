@@ -8,9 +8,12 @@
 #include <map>
 #include <stdexcept>
 
+#include "engine/trajectory/history_channels.hpp"
+#include "sweep/build_info.hpp"
 #include "sweep/hashing.hpp"
 #include "sweep/hdf5_handles.hpp"
 #include "sweep/output_grid.hpp"
+#include "sweep/result_fields.hpp"
 
 namespace storesep::sweep {
 namespace {
@@ -68,11 +71,11 @@ Handle WriteInts(hid_t parent, const std::string& name, const std::vector<std::i
   return WriteColumn(parent, name, H5T_STD_I64LE, H5T_NATIVE_INT64, values, units);
 }
 
-Handle WriteStrings(hid_t parent, const std::string& name, const std::vector<std::string>& values) {
+Handle WriteStrings(hid_t parent, const std::string& name, const std::vector<std::string>& values, const std::string& units) {
   const hsize_t n = values.size();
   Handle type = h5::StringType();
   Handle dataset = CreateDataset(parent, name, type, {n}, {std::max<hsize_t>(1, std::min<hsize_t>(n, kTableChunkRows))},
-                                 false, "");
+                                 false, units);
   std::vector<const char*> pointers;
   pointers.reserve(n);
   for (const auto& value : values) pointers.push_back(value.c_str());
@@ -82,168 +85,185 @@ Handle WriteStrings(hid_t parent, const std::string& name, const std::vector<std
 
 void Attach(hid_t dataset, hid_t scale, unsigned index) { Check(H5DSattach_scale(dataset, scale, index), "attach a dimension scale"); }
 
-}  // namespace
-
-std::size_t HistoryChunkRows(std::size_t runs, std::size_t time_count) {
-  const std::size_t row_bytes = std::max<std::size_t>(time_count, 1) * sizeof(double);
-  std::size_t rows = 64;
-  if (rows * row_bytes < (64u << 10)) rows = ((64u << 10) + row_bytes - 1) / row_bytes;
-  if (rows * row_bytes > (1u << 20)) rows = std::max<std::size_t>(1, (1u << 20) / row_bytes);
-  return std::max<std::size_t>(1, std::min(rows, runs));
+void WriteAttributeValue(hid_t object, const std::string& name, const FieldValue& value) {
+  std::visit(
+      [&](const auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, std::uint64_t>) {
+          h5::WriteAttribute(object, name, static_cast<std::int64_t>(v));
+        } else {
+          h5::WriteAttribute(object, name, v);
+        }
+      },
+      value);
 }
 
-void WriteResultsFile(const std::filesystem::path& path, const StudyPlan& plan, const std::filesystem::path& log_path,
-                      const LogIndex& index, const ResultsFileInfo& info) {
-  const std::size_t n = plan.runs.size();
-  const std::size_t nt = plan.time_count;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (index.offset_of_run.size() != n || index.offset_of_run[i] < 0) {
-      throw std::runtime_error(log_path.string() + ": run " + std::to_string(i) + " is not logged");
+/// One column of the per-run table, filled row by row and written once.
+class ColumnBuffer {
+ public:
+  ColumnBuffer(FieldType type, std::size_t rows) : type_(type) {
+    switch (type_) {
+      case FieldType::kFloat64: doubles_.assign(rows, kNaN); break;
+      case FieldType::kInt64: ints_.assign(rows, 0); break;
+      case FieldType::kUInt64: unsigned_.assign(rows, 0); break;
+      case FieldType::kString: strings_.assign(rows, std::string()); break;
     }
   }
-  std::ifstream log(log_path, std::ios::binary);
-  if (!log) throw std::runtime_error(log_path.string() + ": cannot open");
+  void Set(std::size_t row, FieldValue value) {
+    switch (type_) {
+      case FieldType::kFloat64: doubles_[row] = std::get<double>(value); break;
+      case FieldType::kInt64: ints_[row] = std::get<std::int64_t>(value); break;
+      case FieldType::kUInt64: unsigned_[row] = std::get<std::uint64_t>(value); break;
+      case FieldType::kString: strings_[row] = std::move(std::get<std::string>(value)); break;
+    }
+  }
+  Handle Write(hid_t parent, const std::string& name, const std::string& units) const {
+    switch (type_) {
+      case FieldType::kFloat64: return WriteDoubles(parent, name, doubles_, units);
+      case FieldType::kInt64: return WriteInts(parent, name, ints_, units);
+      case FieldType::kUInt64: return WriteColumn(parent, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, unsigned_, units);
+      case FieldType::kString: return WriteStrings(parent, name, strings_, units);
+    }
+    throw std::logic_error("unknown field type");
+  }
 
-  Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create " + path.string());
+ private:
+  FieldType type_;
+  std::vector<double> doubles_;
+  std::vector<std::int64_t> ints_;
+  std::vector<std::uint64_t> unsigned_;
+  std::vector<std::string> strings_;
+};
 
-  // Dimension scales first, so every dataset can attach to them.
+struct DimensionScales {
+  Handle run, time, flow;
+};
+
+DimensionScales WriteDimensionScales(hid_t file, const StudyPlan& plan) {
+  const std::size_t n = plan.runs.size();
   std::vector<std::int64_t> run_ids(n), flow_ids(plan.flows.size());
   for (std::size_t i = 0; i < n; ++i) run_ids[i] = static_cast<std::int64_t>(i);
   for (std::size_t i = 0; i < flow_ids.size(); ++i) flow_ids[i] = static_cast<std::int64_t>(i);
-  std::vector<double> times(nt);
-  for (std::size_t k = 0; k < nt; ++k) times[k] = static_cast<double>(k) * plan.output_interval_s;
-  Handle run_scale = WriteInts(file, "run", run_ids, "1");
-  Check(H5DSset_scale(run_scale, "run"), "make run a dimension scale");
-  Handle time_scale = WriteDoubles(file, "time", times, "s");
-  Check(H5DSset_scale(time_scale, "time"), "make time a dimension scale");
-  Handle flow_scale = WriteInts(file, "flow", flow_ids, "1");
-  Check(H5DSset_scale(flow_scale, "flow"), "make flow a dimension scale");
+  std::vector<double> times(plan.time_count);
+  for (std::size_t k = 0; k < times.size(); ++k) times[k] = static_cast<double>(k) * plan.output_interval_s;
+  DimensionScales scales{WriteInts(file, "run", run_ids, "1"), WriteDoubles(file, "time", times, "s"),
+                         WriteInts(file, "flow", flow_ids, "1")};
+  Check(H5DSset_scale(scales.run, "run"), "make run a dimension scale");
+  Check(H5DSset_scale(scales.time, "time"), "make time a dimension scale");
+  Check(H5DSset_scale(scales.flow, "flow"), "make flow a dimension scale");
+  return scales;
+}
 
-  // Time histories, one block of chunk rows at a time so memory stays bounded.
-  Handle history = Group(file, "history");
-  const std::size_t rows = HistoryChunkRows(n, nt);
-  std::vector<Handle> channel_sets;
-  std::map<std::string, std::string> channel_units;
-  for (const auto& name : plan.spec.outputs.channels) {
-    channel_sets.push_back(CreateDataset(history, name, H5T_IEEE_F64LE, {n, nt}, {rows, std::max<hsize_t>(nt, 1)}, true, ""));
+/// The /history datasets of the spec's channels, written one block of chunk rows at a time so
+/// memory stays bounded however many runs the study has.
+class HistoryWriter {
+ public:
+  HistoryWriter(hid_t file, const StudyPlan& plan) : plan_(plan), group_(Group(file, "history")) {
+    const std::size_t n = plan.runs.size(), nt = plan.time_count;
+    rows_ = HistoryChunkRows(n, nt);
+    for (const auto& name : plan.spec.outputs.channels) {
+      const auto* definition = trajectory::FindHistoryChannel(name);
+      sets_.push_back(CreateDataset(group_, name, H5T_IEEE_F64LE, {n, nt}, {rows_, std::max<hsize_t>(nt, 1)}, true,
+                                    definition ? definition->unit : ""));
+    }
+    block_.resize(sets_.size());
   }
-  std::vector<std::vector<double>> block(channel_sets.size());
-  std::vector<std::string> status(n), message(n);
-  std::vector<double> t_end(n), eos_t(n), eos_w(n), eos_q(n), max_theta(n), max_psi(n), max_phi(n), max_q(n), max_r(n);
-  std::vector<std::int64_t> evaluations(n), steps(n), eos_reached(n), valid_length(n);
-  std::vector<double> miss_distance(n, kNaN), miss_t(n, kNaN), collision_t(n, kNaN);
-  std::vector<std::string> miss_component(n), collision_component(n), verdict(n), first_failed(n);
-  for (std::size_t first = 0; first < n; first += rows) {
-    const std::size_t count = std::min(rows, n - first);
-    for (auto& values : block) values.assign(count * nt, kNaN);
-    for (std::size_t r = 0; r < count; ++r) {
-      const std::size_t i = first + r;
-      const RunOutcome outcome = ReadLoggedOutcome(log, index.offset_of_run[i], log_path.string());
-      const auto& result = outcome.result;
-      status[i] = trajectory::TrajectoryStatusName(result.status);
-      message[i] = result.message;
-      t_end[i] = result.t_end_s;
-      evaluations[i] = result.derivative_evaluations;
-      steps[i] = result.accepted_steps;
-      eos_reached[i] = result.end_of_stroke.reached ? 1 : 0;
-      eos_t[i] = result.end_of_stroke.reached ? result.end_of_stroke.t_s : kNaN;
-      eos_w[i] = result.end_of_stroke.reached ? result.end_of_stroke.w_mps : kNaN;
-      eos_q[i] = result.end_of_stroke.reached ? result.end_of_stroke.q_radps : kNaN;
-      if (const auto& c = result.clearance; c.evaluated) {
-        if (!c.nearest_component.empty()) {
-          miss_distance[i] = c.min_distance_m;
-          miss_t[i] = c.t_min_s;
-          miss_component[i] = c.nearest_component;
-        }
-        if (c.collision) {
-          collision_component[i] = c.collision_component;
-          collision_t[i] = c.collision_t_s;
-        }
-        verdict[i] = c.verdict.safe ? "safe" : "unsafe";
-        first_failed[i] = c.verdict.first_failed;
-      }
-      const bool ran = !result.history.t_s.empty();
-      max_theta[i] = ran ? result.maxima.max_abs_dtheta_rad : kNaN;
-      max_psi[i] = ran ? result.maxima.max_abs_dpsi_rad : kNaN;
-      max_phi[i] = ran ? result.maxima.max_abs_dphi_rad : kNaN;
-      max_q[i] = ran ? result.maxima.max_abs_q_radps : kNaN;
-      max_r[i] = ran ? result.maxima.max_abs_r_radps : kNaN;
-      const GridSlots grid = SlotsOnGrid(result.history.t_s, plan.output_interval_s, nt);
-      const std::vector<std::ptrdiff_t>& slot = grid.slot;
-      valid_length[i] = static_cast<std::int64_t>(grid.valid_length);
-      for (std::size_t c = 0; c < channel_sets.size(); ++c) {
-        const trajectory::Channel* channel = result.history.Find(plan.spec.outputs.channels[c]);
-        if (!channel) continue;
-        channel_units.emplace(channel->name, channel->unit);
-        for (std::size_t k = 0; k < slot.size() && k < channel->values.size(); ++k) {
-          if (slot[k] >= 0) block[c][r * nt + static_cast<std::size_t>(slot[k])] = channel->values[k];
-        }
+  std::size_t BlockRows() const { return rows_; }
+
+  void StartBlock(std::size_t first, std::size_t count) {
+    first_ = first;
+    count_ = count;
+    for (auto& values : block_) values.assign(count * plan_.time_count, kNaN);
+  }
+  /// Places run `first + r`'s samples on the grid; returns the number of grid samples it filled.
+  std::int64_t Add(std::size_t r, const trajectory::TimeHistory& history) {
+    const std::size_t nt = plan_.time_count;
+    const GridSlots grid = SlotsOnGrid(history.t_s, plan_.output_interval_s, nt);
+    for (std::size_t c = 0; c < sets_.size(); ++c) {
+      const trajectory::Channel* channel = history.Find(plan_.spec.outputs.channels[c]);
+      if (!channel) continue;
+      for (std::size_t k = 0; k < grid.slot.size() && k < channel->values.size(); ++k) {
+        if (grid.slot[k] >= 0) block_[c][r * nt + static_cast<std::size_t>(grid.slot[k])] = channel->values[k];
       }
     }
-    if (nt == 0) continue;
-    const hsize_t start[2] = {first, 0};
-    const hsize_t extent[2] = {count, nt};
-    for (std::size_t c = 0; c < channel_sets.size(); ++c) {
-      Handle file_space(H5Dget_space(channel_sets[c]), H5Sclose, "get a space");
+    return static_cast<std::int64_t>(grid.valid_length);
+  }
+  void WriteBlock() {
+    if (plan_.time_count == 0) return;
+    const hsize_t start[2] = {first_, 0};
+    const hsize_t extent[2] = {count_, plan_.time_count};
+    for (std::size_t c = 0; c < sets_.size(); ++c) {
+      Handle file_space(H5Dget_space(sets_[c]), H5Sclose, "get a space");
       Check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, extent, nullptr), "select rows");
       Handle memory_space(H5Screate_simple(2, extent, nullptr), H5Sclose, "create a memory space");
-      Check(H5Dwrite(channel_sets[c], H5T_NATIVE_DOUBLE, memory_space, file_space, H5P_DEFAULT, block[c].data()),
-            "write history " + plan.spec.outputs.channels[c]);
+      Check(H5Dwrite(sets_[c], H5T_NATIVE_DOUBLE, memory_space, file_space, H5P_DEFAULT, block_[c].data()),
+            "write history " + plan_.spec.outputs.channels[c]);
     }
   }
-  for (std::size_t c = 0; c < channel_sets.size(); ++c) {
-    const auto unit = channel_units.find(plan.spec.outputs.channels[c]);
-    Check(H5Adelete(channel_sets[c], "units"), "replace units");
-    h5::WriteAttribute(channel_sets[c], "units", unit == channel_units.end() ? std::string() : unit->second);
-    Attach(channel_sets[c], run_scale, 0);
-    Attach(channel_sets[c], time_scale, 1);
+  void AttachScales(const DimensionScales& scales) {
+    for (const auto& set : sets_) {
+      Attach(set, scales.run, 0);
+      Attach(set, scales.time, 1);
+    }
   }
 
-  // The per-run table.
+ private:
+  const StudyPlan& plan_;
+  Handle group_;
+  std::size_t rows_ = 1;
+  std::vector<Handle> sets_;
+  std::vector<std::vector<double>> block_;
+  std::size_t first_ = 0, count_ = 0;
+};
+
+/// Streams every logged run into the history datasets and the per-run table, then writes the
+/// table (TrajectoryResultFields and PlanFields: sweep/result_fields.hpp).
+void WriteRunsAndHistory(hid_t file, const StudyPlan& plan, const std::filesystem::path& log_path, const LogIndex& index,
+                         const DimensionScales& scales) {
+  std::ifstream log(log_path, std::ios::binary);
+  if (!log) throw std::runtime_error(log_path.string() + ": cannot open");
+  const std::size_t n = plan.runs.size();
+  const auto result_fields = TrajectoryResultFields();
+  const auto plan_fields = PlanFields();
+  std::vector<ColumnBuffer> result_columns, plan_columns;
+  for (const auto& field : result_fields) result_columns.emplace_back(field.type, n);
+  for (const auto& field : plan_fields) plan_columns.emplace_back(field.type, n);
+
+  HistoryWriter history(file, plan);
+  for (std::size_t first = 0; first < n; first += history.BlockRows()) {
+    const std::size_t count = std::min(history.BlockRows(), n - first);
+    history.StartBlock(first, count);
+    for (std::size_t r = 0; r < count; ++r) {
+      const std::size_t i = first + r;
+      LoggedRun logged = ReadLoggedRun(log, index.offset_of_run[i], log_path.string());
+      for (std::size_t f = 0; f < result_fields.size(); ++f) result_columns[f].Set(i, std::move(logged.fields[f]));
+      const PlannedRun& run = plan.runs[i];
+      const PlannedRunFacts facts{
+          .sweep_point = run.sweep_point,
+          .sample = run.sample,
+          .seed = plan.spec.monte_carlo.seed,
+          .cache_key = run.valid ? HexOf(run.cache_key) : "",
+          .flow_index = run.flow_index,
+          .time_valid_length = history.Add(r, logged.history),
+      };
+      for (std::size_t f = 0; f < plan_fields.size(); ++f) plan_columns[f].Set(i, plan_fields[f].read(facts));
+    }
+    history.WriteBlock();
+  }
+  history.AttachScales(scales);
+
   Handle runs = Group(file, "runs");
-  std::vector<Handle> run_columns;
-  {
-    std::vector<std::int64_t> point(n), sample(n), flow_index(n);
-    std::vector<std::uint64_t> seed(n, plan.spec.monte_carlo.seed);
-    std::vector<std::string> cache_key(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      point[i] = static_cast<std::int64_t>(plan.runs[i].sweep_point);
-      sample[i] = static_cast<std::int64_t>(plan.runs[i].sample);
-      flow_index[i] = plan.runs[i].flow_index;
-      cache_key[i] = plan.runs[i].valid ? HexOf(plan.runs[i].cache_key) : "";
-    }
-    run_columns.push_back(WriteInts(runs, "sweep_point", point, "1"));
-    run_columns.push_back(WriteInts(runs, "sample", sample, "1"));
-    run_columns.push_back(WriteColumn(runs, "seed", H5T_STD_U64LE, H5T_NATIVE_UINT64, seed, "1"));
-    run_columns.push_back(WriteStrings(runs, "cache_key", cache_key));
-    run_columns.push_back(WriteInts(runs, "flow_index", flow_index, "1"));
-    run_columns.push_back(WriteStrings(runs, "status", status));
-    run_columns.push_back(WriteStrings(runs, "message", message));
-    run_columns.push_back(WriteDoubles(runs, "t_end_s", t_end, "s"));
-    run_columns.push_back(WriteInts(runs, "derivative_evaluations", evaluations, "1"));
-    run_columns.push_back(WriteInts(runs, "accepted_steps", steps, "1"));
-    run_columns.push_back(WriteInts(runs, "end_of_stroke_reached", eos_reached, "1"));
-    run_columns.push_back(WriteDoubles(runs, "end_of_stroke_t_s", eos_t, "s"));
-    run_columns.push_back(WriteDoubles(runs, "end_of_stroke_w_mps", eos_w, "m/s"));
-    run_columns.push_back(WriteDoubles(runs, "end_of_stroke_q_radps", eos_q, "rad/s"));
-    run_columns.push_back(WriteDoubles(runs, "max_abs_dtheta_rad", max_theta, "rad"));
-    run_columns.push_back(WriteDoubles(runs, "max_abs_dpsi_rad", max_psi, "rad"));
-    run_columns.push_back(WriteDoubles(runs, "max_abs_dphi_rad", max_phi, "rad"));
-    run_columns.push_back(WriteDoubles(runs, "max_abs_q_radps", max_q, "rad/s"));
-    run_columns.push_back(WriteDoubles(runs, "max_abs_r_radps", max_r, "rad/s"));
-    run_columns.push_back(WriteInts(runs, "time_valid_length", valid_length, "1"));
-    // The clearance evaluation (engine/clearance) against the criteria of root attribute criteria_json.
-    run_columns.push_back(WriteDoubles(runs, "miss_distance_m", miss_distance, "m"));
-    run_columns.push_back(WriteDoubles(runs, "miss_t_s", miss_t, "s"));
-    run_columns.push_back(WriteStrings(runs, "miss_component", miss_component));
-    run_columns.push_back(WriteStrings(runs, "collision_component", collision_component));
-    run_columns.push_back(WriteDoubles(runs, "collision_t_s", collision_t, "s"));
-    run_columns.push_back(WriteStrings(runs, "verdict", verdict));
-    run_columns.push_back(WriteStrings(runs, "first_failed_criterion", first_failed));
+  for (std::size_t f = 0; f < plan_fields.size(); ++f) {
+    Attach(plan_columns[f].Write(runs, plan_fields[f].name, plan_fields[f].unit), scales.run, 0);
   }
-  for (const auto& column : run_columns) Attach(column, run_scale, 0);
+  for (std::size_t f = 0; f < result_fields.size(); ++f) {
+    Attach(result_columns[f].Write(runs, result_fields[f].name, result_fields[f].unit), scales.run, 0);
+  }
+}
 
-  // Realized inputs, one column per sweep axis and dispersion.
+/// Realized inputs, one column per sweep axis and dispersion.
+void WriteInputs(hid_t file, const StudyPlan& plan, const DimensionScales& scales) {
+  const std::size_t n = plan.runs.size();
   Handle inputs = Group(file, "inputs");
   // The order in which RunDocument applies the inputs (HDF5 lists datasets by name).
   json order = json::array();
@@ -258,9 +278,7 @@ void WriteResultsFile(const std::filesystem::path& path, const StudyPlan& plan, 
         const json& v = plan.runs[i].inputs[p];
         values[i] = v.is_string() ? v.get<std::string>() : v.dump();
       }
-      column = WriteStrings(inputs, parameter.target.name, values);
-      Check(H5Adelete(column, "units"), "replace units");
-      h5::WriteAttribute(column, "units", parameter.unit);
+      column = WriteStrings(inputs, parameter.target.name, values, parameter.unit);
     } else {
       std::vector<double> values(n);
       for (std::size_t i = 0; i < n; ++i) values[i] = plan.runs[i].inputs[p].get<double>();
@@ -269,52 +287,114 @@ void WriteResultsFile(const std::filesystem::path& path, const StudyPlan& plan, 
     h5::WriteAttribute(column, "source", std::string(parameter.from_monte_carlo ? "monte_carlo" : "sweep"));
     h5::WriteAttribute(column, "target", parameter.target.shortcut.empty() ? parameter.target.pointer : parameter.target.shortcut);
     h5::WriteAttribute(column, "unit_system", plan.unit_system);
-    Attach(column, run_scale, 0);
+    Attach(column, scales.run, 0);
   }
+}
 
-  // One row per distinct AirframeFlow, with the configuration it was built from.
+/// One row per distinct AirframeFlow, with the configuration it was built from.
+void WriteFlows(hid_t file, const StudyPlan& plan, const DimensionScales& scales) {
   Handle flows = Group(file, "flows");
-  {
-    std::vector<double> mach, alpha;
-    std::vector<std::string> store, key, config_json;
-    std::vector<std::int64_t> run_count;
-    for (const auto& group : plan.flows) {
-      mach.push_back(group.mach);
-      alpha.push_back(group.alpha_deg);
-      store.push_back(group.released_store);
-      key.push_back(HexOf(group.cache_key));
-      config_json.push_back(group.config_json);
-      run_count.push_back(static_cast<std::int64_t>(group.runs.size()));
-    }
-    std::vector<Handle> columns;
-    columns.push_back(WriteDoubles(flows, "mach", mach, "1"));
-    columns.push_back(WriteDoubles(flows, "alpha_deg", alpha, "deg"));
-    columns.push_back(WriteStrings(flows, "released_store", store));
-    columns.push_back(WriteStrings(flows, "cache_key", key));
-    columns.push_back(WriteStrings(flows, "config_json", config_json));
-    columns.push_back(WriteInts(flows, "run_count", run_count, "1"));
-    for (const auto& column : columns) Attach(column, flow_scale, 0);
+  const auto fields = FlowFields();
+  std::vector<ColumnBuffer> columns;
+  for (const auto& field : fields) columns.emplace_back(field.type, plan.flows.size());
+  for (std::size_t g = 0; g < plan.flows.size(); ++g) {
+    const FlowGroup& group = plan.flows[g];
+    const FlowFacts facts{
+        .mach = group.mach,
+        .alpha_deg = group.alpha_deg,
+        .released_store = group.released_store,
+        .cache_key = HexOf(group.cache_key),
+        .config_json = group.config_json,
+        .run_count = static_cast<std::int64_t>(group.runs.size()),
+    };
+    for (std::size_t f = 0; f < fields.size(); ++f) columns[f].Set(g, fields[f].read(facts));
   }
+  for (std::size_t f = 0; f < fields.size(); ++f) Attach(columns[f].Write(flows, fields[f].name, fields[f].unit), scales.flow, 0);
+}
 
-  // The criteria every run was judged by: the base configuration's, with the spec's criteria
-  // written over them (LoadStudySpec).
-  const json criteria = plan.spec.base_document.contains("/clearance/criteria"_json_pointer)
-                            ? plan.spec.base_document["/clearance/criteria"_json_pointer]
-                            : json::object();
-  h5::WriteAttribute(file, "format", std::string(kResultsFormat));
-  h5::WriteAttribute(file, "format_version", kResultsFormatVersion);
-  h5::WriteAttribute(file, "storesep_version", info.software_version);
-  h5::WriteAttribute(file, "build_type", info.build_type);
-  h5::WriteAttribute(file, "run_function", info.run_function);
-  h5::WriteAttribute(file, "study_name", plan.spec.name);
-  h5::WriteAttribute(file, "spec_hash", HexOf(plan.spec_hash));
-  h5::WriteAttribute(file, "spec_json", plan.spec.document.dump());
-  h5::WriteAttribute(file, "base_config", plan.spec.base_config_display);
-  h5::WriteAttribute(file, "base_config_json", plan.spec.base_document.dump());
-  h5::WriteAttribute(file, "criteria_json", criteria.dump());
-  h5::WriteAttribute(file, "unit_system", plan.unit_system);
-  h5::WriteAttribute(file, "output_interval_s", plan.output_interval_s);
-  h5::WriteAttribute(file, "run_count", static_cast<std::int64_t>(n));
+struct RootAttribute {
+  const char* name;
+  FieldValue (*value)(const StudyPlan&, const ResultsFileInfo&);
+};
+
+// Provenance (the build's attributes, WriteBuildAttributes) is written before these.
+const RootAttribute kStudyAttributes[] = {
+    {"format", [](const StudyPlan&, const ResultsFileInfo&) -> FieldValue { return std::string(kResultsFormat); }},
+    {"format_version", [](const StudyPlan&, const ResultsFileInfo&) -> FieldValue { return kResultsFormatVersion; }},
+    {"run_function", [](const StudyPlan&, const ResultsFileInfo& info) -> FieldValue { return info.run_function; }},
+    {"study_name", [](const StudyPlan& plan, const ResultsFileInfo&) -> FieldValue { return plan.spec.name; }},
+    {"spec_hash", [](const StudyPlan& plan, const ResultsFileInfo&) -> FieldValue { return HexOf(plan.spec_hash); }},
+    {"spec_json", [](const StudyPlan& plan, const ResultsFileInfo&) -> FieldValue { return plan.spec.document.dump(); }},
+    {"base_config", [](const StudyPlan& plan, const ResultsFileInfo&) -> FieldValue { return plan.spec.base_config_display; }},
+    {"base_config_json",
+     [](const StudyPlan& plan, const ResultsFileInfo&) -> FieldValue { return plan.spec.base_document.dump(); }},
+    // The criteria every run was judged by: the base configuration's, with the spec's criteria
+    // written over them (LoadStudySpec).
+    {"criteria_json",
+     [](const StudyPlan& plan, const ResultsFileInfo&) -> FieldValue {
+       const json& base = plan.spec.base_document;
+       return (base.contains("/clearance/criteria"_json_pointer) ? base["/clearance/criteria"_json_pointer] : json::object())
+           .dump();
+     }},
+    {"unit_system", [](const StudyPlan& plan, const ResultsFileInfo&) -> FieldValue { return plan.unit_system; }},
+    {"output_interval_s", [](const StudyPlan& plan, const ResultsFileInfo&) -> FieldValue { return plan.output_interval_s; }},
+    {"run_count",
+     [](const StudyPlan& plan, const ResultsFileInfo&) -> FieldValue { return static_cast<std::int64_t>(plan.runs.size()); }},
+};
+
+struct BuildAttribute {
+  const char* name;
+  const std::string BuildInfo::*value;
+};
+
+const BuildAttribute kBuildAttributes[] = {
+    {"storesep_version", &BuildInfo::software_version},
+    {"build_type", &BuildInfo::build_type},
+    {"instruction_set", &BuildInfo::instruction_set},
+    {"build_flags", &BuildInfo::build_flags},
+};
+
+std::vector<const char*> AllStudyAttributeNames() {
+  std::vector<const char*> names;
+  for (const auto& attribute : kBuildAttributes) names.push_back(attribute.name);
+  for (const auto& attribute : kStudyAttributes) names.push_back(attribute.name);
+  return names;
+}
+
+}  // namespace
+
+std::span<const char* const> StudyRootAttributeNames() {
+  static const std::vector<const char*> kNames = AllStudyAttributeNames();
+  return kNames;
+}
+
+void WriteBuildAttributes(hid_t file) {
+  for (const auto& attribute : kBuildAttributes) h5::WriteAttribute(file, attribute.name, ThisBuild().*attribute.value);
+}
+
+std::size_t HistoryChunkRows(std::size_t runs, std::size_t time_count) {
+  const std::size_t row_bytes = std::max<std::size_t>(time_count, 1) * sizeof(double);
+  std::size_t rows = 64;
+  if (rows * row_bytes < (64u << 10)) rows = ((64u << 10) + row_bytes - 1) / row_bytes;
+  if (rows * row_bytes > (1u << 20)) rows = std::max<std::size_t>(1, (1u << 20) / row_bytes);
+  return std::max<std::size_t>(1, std::min(rows, runs));
+}
+
+void WriteResultsFile(const std::filesystem::path& path, const StudyPlan& plan, const std::filesystem::path& log_path,
+                      const LogIndex& index, const ResultsFileInfo& info) {
+  const std::size_t n = plan.runs.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (index.offset_of_run.size() != n || index.offset_of_run[i] < 0) {
+      throw std::runtime_error(log_path.string() + ": run " + std::to_string(i) + " is not logged");
+    }
+  }
+  Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create " + path.string());
+  const DimensionScales scales = WriteDimensionScales(file, plan);
+  WriteRunsAndHistory(file, plan, log_path, index, scales);
+  WriteInputs(file, plan, scales);
+  WriteFlows(file, plan, scales);
+  WriteBuildAttributes(file);
+  for (const auto& attribute : kStudyAttributes) WriteAttributeValue(file, attribute.name, attribute.value(plan, info));
   Check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush " + path.string());
 }
 

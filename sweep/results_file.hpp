@@ -5,7 +5,10 @@
 //
 // Thread safety: call from one thread; HDF5 is not thread-safe in this build.
 
+#include <hdf5.h>
+
 #include <filesystem>
+#include <span>
 #include <string>
 
 #include "sweep/completion_log.hpp"
@@ -16,11 +19,17 @@ namespace storesep::sweep {
 inline constexpr const char* kResultsFormat = "storesep-study";
 inline constexpr std::int64_t kResultsFormatVersion = 1;
 
+/// What the file says produced it besides this build (sweep/build_info.hpp, recorded always).
 struct ResultsFileInfo {
-  std::string software_version;  ///< e.g. "0.1.0"
-  std::string build_type;        ///< e.g. "RelWithDebInfo"
-  std::string run_function;      ///< which trajectory produced the results
+  std::string run_function;  ///< which trajectory produced the results
 };
+
+/// Root attributes every study file carries, in the order they are written (provenance first).
+std::span<const char* const> StudyRootAttributeNames();
+
+/// Writes the build's provenance (storesep_version, build_type, instruction_set, build_flags) as
+/// root attributes of `file`: study and single-run files alike.
+void WriteBuildAttributes(hid_t file);
 
 /// Writes `path` (overwriting it) from the plan and every run's record in the completion log.
 /// Throws std::runtime_error if a run is missing from the log or HDF5 fails.

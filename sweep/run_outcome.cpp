@@ -4,10 +4,7 @@ namespace storesep::sweep {
 
 using trajectory::TrajectoryStatus;
 
-bool IsFailure(TrajectoryStatus status) {
-  return status == TrajectoryStatus::kInvalidInput || status == TrajectoryStatus::kInternalError ||
-         status == TrajectoryStatus::kNonfiniteState || status == TrajectoryStatus::kStepTooSmall;
-}
+bool IsFailure(TrajectoryStatus status) { return !trajectory::IsFinished(status); }
 
 trajectory::TrajectoryResult FailedResult(TrajectoryStatus status, std::string message) {
   trajectory::TrajectoryResult result;

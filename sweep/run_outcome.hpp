@@ -14,9 +14,8 @@ struct RunOutcome {
 };
 
 
-/// Whether the status counts as an errored run for the exit code: the run could not be set up or
-/// did not finish (invalid_input, internal_error, nonfinite_state, step_too_small). Collisions and
-/// clearances are answers, not errors.
+/// Whether the status counts as an errored run for the exit code: !trajectory::IsFinished.
+/// Collisions are answers, not errors.
 bool IsFailure(trajectory::TrajectoryStatus status);
 
 /// A result carrying only a status and a message (a run that never reached the trajectory).

@@ -9,6 +9,7 @@
 #include "sweep/hdf5_handles.hpp"
 #include "sweep/output_grid.hpp"
 #include "sweep/parameters.hpp"
+#include "sweep/result_fields.hpp"
 #include "sweep/results_file.hpp"
 
 namespace storesep::sweep {
@@ -120,6 +121,31 @@ void ReadHistory(hid_t file, StoredRun& stored) {
 
 bool SameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
+FieldValue ReadFieldAt(hid_t file, const std::string& path, FieldType type, hsize_t row) {
+  switch (type) {
+    case FieldType::kFloat64: return ReadDoubleAt(file, path, row);
+    case FieldType::kInt64: return ReadIntAt(file, path, row);
+    case FieldType::kUInt64: {
+      std::uint64_t value = 0;
+      ReadRow(OpenDataset(file, path), row, 1, H5T_NATIVE_UINT64, &value, path);
+      return value;
+    }
+    case FieldType::kString: return ReadStringAt(file, path, row);
+  }
+  throw std::logic_error("unknown field type");
+}
+
+bool SameValue(const FieldValue& a, const FieldValue& b) {
+  if (a.index() != b.index()) return false;
+  if (const double* x = std::get_if<double>(&a)) return SameBits(*x, std::get<double>(b));
+  return a == b;
+}
+
+// A file written before the build attributes existed says nothing; "" then.
+std::string OptionalStringAttribute(hid_t object, const char* name) {
+  return H5Aexists(object, name) > 0 ? h5::ReadStringAttribute(object, name) : std::string();
+}
+
 }  // namespace
 
 StoredRun ReadStoredRun(const std::filesystem::path& results_file, std::uint64_t run_id) {
@@ -143,10 +169,15 @@ StoredRun ReadStoredRun(const std::filesystem::path& results_file, std::uint64_t
     stored.base_document = json::parse(h5::ReadStringAttribute(file, "base_config_json"));
     stored.output_interval_s = h5::ReadDoubleAttribute(file, "output_interval_s");
     stored.time_count = LengthOf(OpenDataset(file, "time"));
-    stored.status = ReadStringAt(file, "runs/status", run_id);
-    stored.message = ReadStringAt(file, "runs/message", run_id);
-    stored.t_end_s = ReadDoubleAt(file, "runs/t_end_s", run_id);
-    stored.time_valid_length = static_cast<std::size_t>(std::max<std::int64_t>(0, ReadIntAt(file, "runs/time_valid_length", run_id)));
+    stored.instruction_set = OptionalStringAttribute(file, "instruction_set");
+    stored.build_flags = OptionalStringAttribute(file, "build_flags");
+    for (const ResultField& field : TrajectoryResultFields()) {
+      stored.fields.push_back(ReadFieldAt(file, std::string("runs/") + field.name, field.type, run_id));
+    }
+    stored.status = StringField(stored.fields, field_name::kStatus);
+    stored.message = StringField(stored.fields, field_name::kMessage);
+    stored.time_valid_length = static_cast<std::size_t>(
+        std::max<std::int64_t>(0, ReadIntAt(file, std::string("runs/") + field_name::kTimeValidLength, run_id)));
     ReadInputs(file, stored);
     ReadHistory(file, stored);
   } catch (const std::exception& error) {
@@ -193,7 +224,13 @@ ReproductionCheck CompareWithStored(const trajectory::TrajectoryResult& recomput
       if (!SameBits(was, now)) note_difference(std::isnan(was) || std::isnan(now) ? INFINITY : std::abs(now - was), channel.name);
     }
   }
-  check.bit_identical = check.status_matches && check.differing_values == 0 && grid.valid_length == stored.time_valid_length;
+  const ResultRow recomputed_fields = ResultRowOf(recomputed);
+  const auto fields = TrajectoryResultFields();
+  for (std::size_t f = 0; f < fields.size() && f < stored.fields.size(); ++f) {
+    if (!SameValue(recomputed_fields[f], stored.fields[f])) check.differing_fields.push_back(fields[f].name);
+  }
+  check.bit_identical = check.status_matches && check.differing_values == 0 && check.differing_fields.empty() &&
+                        grid.valid_length == stored.time_valid_length;
   return check;
 }
 

@@ -15,6 +15,7 @@
 
 #include "engine/trajectory/trajectory_result.hpp"
 #include "sweep/planner.hpp"
+#include "sweep/result_fields.hpp"
 
 namespace storesep::sweep {
 
@@ -28,14 +29,16 @@ struct StoredRun {
   std::uint64_t run_id = 0;
   std::uint64_t run_count = 0;
   std::string run_function;         ///< root attribute run_function: which trajectory produced it
+  std::string instruction_set;      ///< root attribute instruction_set ("" in files older than it)
+  std::string build_flags;          ///< root attribute build_flags ("" in files older than it)
   nlohmann::json base_document;     ///< root attribute base_config_json (overrides applied)
   double output_interval_s = 0.0;
   std::size_t time_count = 0;       ///< length of the study's common grid
   std::vector<PlanParameter> parameters;  ///< in the order the study applied them
   std::vector<nlohmann::json> inputs;     ///< this run's realized value of each parameter
-  std::string status;
-  std::string message;
-  double t_end_s = 0.0;
+  ResultRow fields;                 ///< the run's /runs values of TrajectoryResultFields()
+  std::string status;               ///< of `fields`
+  std::string message;              ///< of `fields`
   std::size_t time_valid_length = 0;
   std::vector<StoredChannel> channels;
 };
@@ -55,6 +58,7 @@ struct ReproductionCheck {
   std::size_t differing_values = 0;
   double max_abs_difference = 0.0;  ///< over differing values
   std::string worst_channel;        ///< channel of the largest difference (empty if none)
+  std::vector<std::string> differing_fields;  ///< result fields whose recomputed value differs
 };
 
 ReproductionCheck CompareWithStored(const trajectory::TrajectoryResult& recomputed, const StoredRun& stored);

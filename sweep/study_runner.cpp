@@ -19,13 +19,7 @@ class LogSink : public RunSink {
  public:
   LogSink(CompletionLog& log, const std::vector<std::string>& channels) : log_(log), channels_(channels) {}
   void Accept(const RunOutcome& outcome) override {
-    RunOutcome kept = outcome;
-    std::vector<trajectory::Channel> stored;
-    for (const std::string& name : channels_) {
-      if (const trajectory::Channel* channel = outcome.result.history.Find(name)) stored.push_back(*channel);
-    }
-    kept.result.history.channels = std::move(stored);
-    log_.Append(kept);
+    log_.Append(outcome, channels_);
     if (++since_flush_ >= 64) Flush(false);
   }
   void Flush(bool final) override {
@@ -50,7 +44,7 @@ std::size_t CountFailures(const std::filesystem::path& log_path, const LogIndex&
   std::ifstream in(log_path, std::ios::binary);
   std::size_t failed = 0;
   for (const std::int64_t offset : index.offset_of_run) {
-    if (offset >= 0 && IsFailure(ReadLoggedOutcome(in, offset, log_path.string()).result.status)) ++failed;
+    if (offset >= 0 && RowIsFailure(ReadLoggedRun(in, offset, log_path.string()).fields)) ++failed;
   }
   return failed;
 }

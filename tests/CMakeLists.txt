@@ -10,6 +10,7 @@ add_subdirectory(flow_field)
 add_subdirectory(sweep)
 add_subdirectory(trajectory)
 add_subdirectory(regression)
+add_subdirectory(docs)
 
 add_test(NAME layering_rules COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.cmake)
 set_tests_properties(layering_rules PROPERTIES LABELS unit)

@@ -1,8 +1,10 @@
 # Command-line entry point and its subcommands (CLI11 lives here, nowhere in engine/).
 add_library(storesep_cli
+  storesep/exit_codes.cpp
   storesep/plan_command.cpp
   storesep/points_csv.cpp
   storesep/rerun_command.cpp
+  storesep/schema_command.cpp
   storesep/run_command.cpp
   storesep/survey_flow_command.cpp
   storesep/survey_loads_command.cpp
@@ -18,6 +20,3 @@ target_link_libraries(storesep_cli PUBLIC storesep::config storesep::flow stores
 
 add_executable(storesep storesep/main.cpp)
 target_link_libraries(storesep PRIVATE storesep::cli CLI11::CLI11 storesep::compile_options)
-target_compile_definitions(storesep PRIVATE
-  STORESEP_VERSION="${PROJECT_VERSION}"
-  STORESEP_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

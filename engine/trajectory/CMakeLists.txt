@@ -1,6 +1,7 @@
 # Trajectory: store case set-up, aerodynamic loads on the moving store, integration of the
 # equations of motion with events, time histories.
 add_library(storesep_trajectory
+  history_channels.cpp
   history_recorder.cpp
   simulate.cpp
   store_aerodynamics.cpp

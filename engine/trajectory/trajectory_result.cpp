@@ -5,7 +5,6 @@ namespace storesep::trajectory {
 const char* TrajectoryStatusName(TrajectoryStatus status) {
   switch (status) {
     case TrajectoryStatus::kReachedEndTime: return "reached_end_time";
-    case TrajectoryStatus::kCleared: return "cleared";
     case TrajectoryStatus::kCollision: return "collision";
     case TrajectoryStatus::kNonfiniteState: return "nonfinite_state";
     case TrajectoryStatus::kStepTooSmall: return "step_too_small";
@@ -13,6 +12,26 @@ const char* TrajectoryStatusName(TrajectoryStatus status) {
     case TrajectoryStatus::kInternalError: return "internal_error";
   }
   return "internal_error";
+}
+
+bool IsFinished(TrajectoryStatus status) {
+  return status == TrajectoryStatus::kReachedEndTime || status == TrajectoryStatus::kCollision;
+}
+
+const char* VerdictName(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::kNone: return "";
+    case Verdict::kSafe: return "safe";
+    case Verdict::kUnsafe: return "unsafe";
+    case Verdict::kUndetermined: return "undetermined";
+  }
+  return "undetermined";
+}
+
+Verdict VerdictOf(const TrajectoryResult& result) {
+  if (!IsFinished(result.status)) return Verdict::kUndetermined;
+  if (!result.clearance.evaluated) return Verdict::kNone;
+  return result.clearance.verdict.safe ? Verdict::kSafe : Verdict::kUnsafe;
 }
 
 }  // namespace storesep::trajectory

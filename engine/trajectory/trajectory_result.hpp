@@ -15,7 +15,6 @@ namespace storesep::trajectory {
 /// How a trajectory ended. Physical outcomes are statuses, never exceptions.
 enum class TrajectoryStatus {
   kReachedEndTime,  ///< integrated to the configured end time
-  kCleared,         ///< a clearance criterion ended it early (store clear of the aircraft)
   kCollision,       ///< the store reached the airframe (or the contact margin)
   kNonfiniteState,  ///< NaN or infinity in the state or the loads
   kStepTooSmall,    ///< the adaptive step collapsed
@@ -23,9 +22,19 @@ enum class TrajectoryStatus {
   kInternalError,   ///< anything else (a bug): the message says what
 };
 
-/// "reached_end_time", "cleared", "collision", "nonfinite_state", "step_too_small",
-/// "invalid_input", "internal_error": the names written to results files.
+/// "reached_end_time", "collision", "nonfinite_state", "step_too_small", "invalid_input",
+/// "internal_error": the names written to results files.
 const char* TrajectoryStatusName(TrajectoryStatus status);
+
+/// Every status, in declaration order (for tables of allowed values).
+inline constexpr TrajectoryStatus kAllTrajectoryStatuses[] = {
+    TrajectoryStatus::kReachedEndTime, TrajectoryStatus::kCollision,    TrajectoryStatus::kNonfiniteState,
+    TrajectoryStatus::kStepTooSmall,   TrajectoryStatus::kInvalidInput, TrajectoryStatus::kInternalError};
+
+/// Whether the trajectory is an answer: it reached its end time or ended in a collision. Every
+/// other status is a run that failed (it could not be set up, went non-finite, or the integrator
+/// gave up), and its outcome is unknown.
+bool IsFinished(TrajectoryStatus status);
 
 /// Ejector end-of-stroke quantities (MIL-STD-2088 style): when the last foot leaves its stroke.
 struct EndOfStroke {
@@ -90,6 +99,23 @@ struct ClearanceSummary {
   clearance::SeparationVerdict verdict;
   long distance_evaluations = 0;  ///< store-to-component distance evaluations
 };
+
+/// The safe-separation verdict of one run. `kSafe` only when the criteria were evaluated on a
+/// finished trajectory and all held.
+enum class Verdict {
+  kNone,          ///< a finished trajectory with nothing to clear (a store alone): no verdict
+  kSafe,          ///< finished, and every criterion held
+  kUnsafe,        ///< finished, and a criterion failed (SeparationVerdict::first_failed)
+  kUndetermined,  ///< the run failed (IsFinished false): whatever the criteria said, unknown
+};
+
+/// "", "safe", "unsafe", "undetermined": the names written to results files and summaries.
+const char* VerdictName(Verdict verdict);
+
+struct TrajectoryResult;
+/// The verdict of a result: undetermined for every failed run, whether or not it has a clearance
+/// model; otherwise safe or unsafe from its criteria, or none without a clearance model.
+Verdict VerdictOf(const TrajectoryResult& result);
 
 struct TrajectoryResult {
   TrajectoryStatus status = TrajectoryStatus::kInternalError;

@@ -1,6 +1,9 @@
 #!/usr/bin/python3
 """`storesep run CONFIG -o traj.h5` writes a file h5py reads without custom code: the contract
-channels with units attached to the time scale, and the summary in attributes."""
+channels with units attached to the time scale, every result field of a study's /runs as a root
+attribute of the same name (from `storesep schema results --json`), and the build's provenance."""
+import json
+import math
 import os
 import subprocess
 import sys
@@ -14,7 +17,34 @@ with tempfile.TemporaryDirectory() as folder:
     path = os.path.join(folder, "traj.h5")
     subprocess.run([program, "run", config, "-o", path], check=True, stdout=subprocess.DEVNULL)
     failures = []
+    schema = json.loads(subprocess.run([program, "schema", "results", "--json"], check=True, capture_output=True,
+                                       text=True).stdout)
+    summary = json.loads(subprocess.run([program, "run", config, "--json"], check=True, capture_output=True,
+                                        text=True).stdout)
     with h5py.File(path, "r") as f:
+        if f.attrs.get("format") != schema["single_run_format"]:
+            failures.append(f"format {f.attrs.get('format')}")
+        for name in ("storesep_version", "build_type", "instruction_set", "build_flags"):
+            if not f.attrs.get(name):
+                failures.append(f"provenance attribute {name} missing or empty")
+        for field in (row for row in schema["runs"] if row["source"] == "result"):
+            name = field["name"]
+            if name not in f.attrs:
+                failures.append(f"result field {name} is not a root attribute")
+                continue
+            value = f.attrs[name]
+            if field["type"] == "string" and not isinstance(value, str):
+                failures.append(f"{name}: {value!r} is not a string")
+            # `run --json` prints the same unified names with the same values (NaN as null).
+            printed = summary.get(name, "missing")
+            same = (printed is None and isinstance(value, float) and math.isnan(value)) or printed == value
+            if not same:
+                failures.append(f"{name}: attribute {value!r}, run --json {printed!r}")
+        for channel in schema["history_channels"]:
+            if f"history/{channel['name']}" not in f:
+                failures.append(f"channel {channel['name']} missing")
+            elif f[f"history/{channel['name']}"].attrs["units"] != channel["unit"]:
+                failures.append(f"channel {channel['name']}: units differ from the channel table")
         if f.attrs["status"] != "reached_end_time":
             failures.append(f"status {f.attrs['status']}")
         t = f["t_s"][:]

@@ -4,6 +4,11 @@ storesep_add_test(NAME sweep_spec_test
   LIBS storesep::sweep
   LABELS unit)
 
+storesep_add_test(NAME sweep_result_fields_test
+  SOURCES result_fields_test.cpp
+  LIBS storesep::sweep
+  LABELS unit)
+
 storesep_add_test(NAME sweep_designs_test
   SOURCES designs_test.cpp
   LIBS storesep::sweep
@@ -37,7 +42,7 @@ add_test(NAME sweep_cli_results_h5py
 '$<TARGET_FILE:storesep>' plan '${PROJECT_SOURCE_DIR}/configs/studies/smoke_study.json' > '${sweep_e2e_dir}/plan.txt' && \
 '$<TARGET_FILE:storesep>' sweep '${PROJECT_SOURCE_DIR}/configs/studies/smoke_study.json' -o '${sweep_e2e_dir}/out.h5' --threads 2 && \
 /usr/bin/python3 '${PROJECT_SOURCE_DIR}/results_schema/check_results_file.py' '${sweep_e2e_dir}/out.h5' \
-  '${PROJECT_SOURCE_DIR}/configs/studies/smoke_study.json' && \
+  '${PROJECT_SOURCE_DIR}/configs/studies/smoke_study.json' --storesep '$<TARGET_FILE:storesep>' && \
 /usr/bin/python3 '${PROJECT_SOURCE_DIR}/tests/sweep/check_rerun.py' '$<TARGET_FILE:storesep>' '${sweep_e2e_dir}/out.h5' \
   '${sweep_e2e_dir}'")
 set_tests_properties(sweep_cli_results_h5py PROPERTIES LABELS end_to_end)

@@ -56,7 +56,7 @@ StudyOptions Options(int threads, const FlowBuilder& builder) {
   options.threads = threads;
   options.make_run = [] { return RunFunction(FreeFallTrajectory); };
   options.build_flow = builder;
-  options.info = {"test", "test", kFreeFallRunName};
+  options.info = {.run_function = kFreeFallRunName};
   return options;
 }
 

@@ -1,8 +1,10 @@
 #pragma once
-// Exit statuses and input handling shared by the storesep subcommands.
+// The exit statuses of every storesep subcommand, defined once. `storesep schema exit-codes`
+// prints this table and a test checks the README's table against it.
 
 #include <optional>
 #include <ostream>
+#include <span>
 #include <string>
 
 #include "engine/config/config_reader.hpp"
@@ -12,6 +14,17 @@ namespace storesep::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInternalError = 1;
 inline constexpr int kExitInvalidInput = 2;
+inline constexpr int kExitRunsFailed = 3;
+inline constexpr int kExitNotReproduced = 4;
+
+struct ExitCodeDefinition {
+  int code;
+  const char* name;         ///< e.g. "invalid_input"
+  const char* meaning;      ///< one sentence for the README
+  const char* subcommands;  ///< which subcommands return it
+};
+
+std::span<const ExitCodeDefinition> ExitCodeDefinitions();
 
 /// Loads a configuration; on failure prints every error to `err` and returns nullopt (the
 /// caller then exits with kExitInvalidInput).

@@ -9,7 +9,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "sweep/build_info.hpp"
+#include "tools/storesep/exit_codes.hpp"
 #include "tools/storesep/plan_command.hpp"
+#include "tools/storesep/schema_command.hpp"
 #include "tools/storesep/rerun_command.hpp"
 #include "tools/storesep/run_command.hpp"
 #include "tools/storesep/survey_flow_command.hpp"
@@ -18,17 +21,11 @@
 #include "tools/storesep/sweep_command.hpp"
 #include "tools/storesep/validate_command.hpp"
 
-namespace {
-
-// Exit statuses shared by every subcommand.
-constexpr int kExitOk = 0;
-constexpr int kExitInternalError = 1;
-
-}  // namespace
-
 int main(int argc, char** argv) {
   CLI::App app{"storesep: six-degree-of-freedom store separation trajectories up to the critical Mach number"};
-  app.set_version_flag("--version", std::string("storesep ") + STORESEP_VERSION + " (" + STORESEP_BUILD_TYPE + ")");
+  const storesep::sweep::BuildInfo& build = storesep::sweep::ThisBuild();
+  app.set_version_flag("--version", "storesep " + build.software_version + " (" + build.build_type + ", " +
+                                        build.instruction_set + ")");
   app.require_subcommand(1);
 
   std::vector<std::string> validate_files;
@@ -79,8 +76,6 @@ int main(int argc, char** argv) {
   plan->add_flag("--no-estimate", plan_no_estimate, "Skip the calibration runs behind the duration estimate");
 
   storesep::cli::SweepRequest sweep_request;
-  sweep_request.software_version = STORESEP_VERSION;
-  sweep_request.build_type = STORESEP_BUILD_TYPE;
   CLI::App* sweep = app.add_subcommand("sweep", "Run a study (or resume an interrupted one) into an HDF5 file");
   sweep->add_option("spec", sweep_request.spec_file, "Study spec JSON file")->required();
   sweep->add_option("-o,--output", sweep_request.output, "Results file (.h5)")->required();
@@ -92,6 +87,14 @@ int main(int argc, char** argv) {
   rerun->add_option("--run", rerun_request.run_id, "Run id (row of /runs)")->required();
   rerun->add_option("-o,--output", rerun_request.output_file, "Write the full time history (.h5 or .csv)");
   rerun->add_flag("--json", rerun_request.json, "Print the summary, history and reproduction check as one JSON object");
+
+  storesep::cli::SchemaRequest schema_request;
+  CLI::App* schema = app.add_subcommand("schema", "Print the result-field, history-channel or exit-code table");
+  schema->add_option("table", schema_request.table, "results or exit-codes")
+      ->required()
+      ->check(CLI::IsMember({"results", "exit-codes"}));
+  schema->add_flag("--json", schema_request.json, "One JSON document (the default is indented JSON)");
+  schema->add_flag("--markdown", schema_request.markdown, "Markdown tables, as in the layout document and README");
 
   try {
     app.parse(argc, argv);
@@ -111,9 +114,10 @@ int main(int argc, char** argv) {
     if (*survey_loads) return storesep::cli::RunSurveyLoads(loads_request, std::cout, std::cerr);
     if (*survey_flow) return storesep::cli::RunSurveyFlow(flow_request, std::cout, std::cerr);
     if (*survey_wing) return storesep::cli::RunSurveyWing(wing_request, std::cout, std::cerr);
+    if (*schema) return storesep::cli::RunSchema(schema_request, std::cout, std::cerr);
   } catch (const std::exception& error) {
     std::cerr << "storesep: internal error: " << error.what() << '\n';
-    return kExitInternalError;
+    return storesep::cli::kExitInternalError;
   }
-  return kExitOk;
+  return storesep::cli::kExitOk;
 }

@@ -9,12 +9,12 @@
 #include "sweep/hashing.hpp"
 #include "sweep/planner.hpp"
 #include "sweep/study_estimate.hpp"
+#include "tools/storesep/exit_codes.hpp"
 #include "tools/storesep/sweep_command.hpp"
 
 namespace storesep::cli {
 namespace {
 
-constexpr int kExitInvalidInput = 2;
 
 std::string ValueText(const nlohmann::json& value) {
   if (value.is_string()) return value.get<std::string>();
@@ -82,7 +82,7 @@ int RunPlan(const PlanRequest& request, std::ostream& out, std::ostream& err) {
                               {"study_s", estimate->study_s}};
     }
     out << document.dump(2) << '\n';
-    return 0;
+    return kExitOk;
   }
   out << "run  point  sample";
   for (const auto& p : plan.parameters) out << "  " << p.target.name << (p.unit.empty() || p.unit == "1" ? "" : "[" + p.unit + "]");
@@ -106,7 +106,7 @@ int RunPlan(const PlanRequest& request, std::ostream& out, std::ostream& err) {
   } else if (estimate) {
     out << "estimate: none (no valid run to calibrate on)\n";
   }
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace storesep::cli

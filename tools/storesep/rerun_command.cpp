@@ -1,11 +1,14 @@
 #include "tools/storesep/rerun_command.hpp"
 
 #include <cstdio>
+#include <memory>
 #include <ostream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "engine/trajectory/simulate.hpp"
+#include "sweep/build_info.hpp"
 #include "sweep/flow_builder.hpp"
 #include "sweep/run_outcome.hpp"
 #include "sweep/stored_run.hpp"
@@ -17,17 +20,42 @@
 namespace storesep::cli {
 namespace {
 
-constexpr int kExitNotReproduced = 4;
 
-// What the sweep executor does for a run, so the rerun takes the same path through the engine.
+// What the sweep executor does for a run (sweep/executor.cpp: the group's flow build, then the
+// guarded run), so the rerun takes the same path and records a failure with the same message.
 trajectory::TrajectoryResult Recompute(const sweep::MaterializedRun& run) {
-  if (!run.configuration) return sweep::FailedResult(trajectory::TrajectoryStatus::kInvalidInput, run.error);
+  using trajectory::TrajectoryStatus;
+  if (!run.configuration) return sweep::FailedResult(TrajectoryStatus::kInvalidInput, run.error);
+  std::shared_ptr<const flow::AirframeFlow> flow;
   try {
-    const auto flow = sweep::BuildAirframeFlow(*run.configuration);
+    flow = sweep::BuildAirframeFlow(*run.configuration);
+  } catch (const std::invalid_argument& error) {
+    return sweep::FailedResult(TrajectoryStatus::kInvalidInput, std::string("AirframeFlow: ") + error.what());
+  } catch (const std::exception& error) {
+    return sweep::FailedResult(TrajectoryStatus::kInternalError, std::string("AirframeFlow: ") + error.what());
+  }
+  try {
     trajectory::TrajectoryWorkspace workspace;
     return trajectory::SimulateTrajectory(*flow, trajectory::MakeStoreCase(*run.configuration), workspace);
+  } catch (const std::invalid_argument& error) {
+    return sweep::FailedResult(TrajectoryStatus::kInvalidInput, error.what());
   } catch (const std::exception& error) {
-    return sweep::FailedResult(trajectory::TrajectoryStatus::kInternalError, error.what());
+    return sweep::FailedResult(TrajectoryStatus::kInternalError, std::string("exception: ") + error.what());
+  }
+}
+
+// A -march=native build's last bits depend on the instruction set it targeted.
+void WarnOnOtherBuild(const sweep::StoredRun& stored, const std::string& file, std::ostream& err) {
+  const sweep::BuildInfo& build = sweep::ThisBuild();
+  if (stored.instruction_set.empty()) {
+    err << "storesep rerun: " << file << " does not record the build that wrote it; a difference in the last bits may "
+        << "come from another instruction set or compile flags\n";
+    return;
+  }
+  if (stored.instruction_set != build.instruction_set || stored.build_flags != build.build_flags) {
+    err << "storesep rerun: " << file << " was written by a build for " << stored.instruction_set << " with flags \""
+        << stored.build_flags << "\"; this one is for " << build.instruction_set << " with flags \"" << build.build_flags
+        << "\": results may differ in the last bits\n";
   }
 }
 
@@ -44,7 +72,8 @@ nlohmann::json CheckJson(const sweep::ReproductionCheck& check, const sweep::Sto
           {"compared_values", check.compared_values},
           {"differing_values", check.differing_values},
           {"max_abs_difference", check.max_abs_difference},
-          {"worst_channel", check.worst_channel}};
+          {"worst_channel", check.worst_channel},
+          {"differing_fields", check.differing_fields}};
 }
 
 void PrintCheck(const sweep::ReproductionCheck& check, const sweep::StoredRun& stored, std::ostream& out) {
@@ -59,6 +88,9 @@ void PrintCheck(const sweep::ReproductionCheck& check, const sweep::StoredRun& s
                 check.worst_channel.empty() ? "-" : check.worst_channel.c_str());
   out << line;
   if (!check.status_matches) out << "; stored status " << stored.status;
+  for (std::size_t i = 0; i < check.differing_fields.size(); ++i) {
+    out << (i ? ", " : "; result fields differ: ") << check.differing_fields[i];
+  }
   out << '\n';
 }
 
@@ -81,6 +113,7 @@ int RerunStudyRun(const RerunRequest& request, std::ostream& out, std::ostream& 
     err << "storesep rerun: " << request.results_file << " was produced by run function \"" << stored.run_function
         << "\", this program runs \"" << CliRunFunctionName() << "\": the reproduction will differ\n";
   }
+  WarnOnOtherBuild(stored, request.results_file, err);
   const sweep::MaterializedRun run = sweep::MaterializeStoredRun(stored);
   const trajectory::TrajectoryResult result = Recompute(run);
   const sweep::ReproductionCheck check = sweep::CompareWithStored(result, stored);

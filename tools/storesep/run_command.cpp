@@ -55,7 +55,8 @@ int RunTrajectory(const RunRequest& request, std::ostream& out, std::ostream& er
   } else {
     PrintTrajectorySummary(result, out);
   }
-  return result.status == trajectory::TrajectoryStatus::kInternalError ? kExitInternalError : 0;
+  // Exactly as a sweep judges its runs: a trajectory that did not finish has no answer.
+  return trajectory::IsFinished(result.status) ? kExitOk : kExitRunsFailed;
 }
 
 }  // namespace storesep::cli

@@ -99,7 +99,7 @@ int RunSurveyFlow(const SurveyFlowRequest& request, std::ostream& out, std::ostr
                                   {"sidewash_deg", angles.sidewash_deg}});
     }
     out << result.dump(2) << '\n';
-    return 0;
+    return kExitOk;
   }
   char line[200];
   std::snprintf(line, sizeof line, "# Mach %.3f, alpha %.3f deg; perturbation velocities / V in the aircraft frame\n",
@@ -113,7 +113,7 @@ int RunSurveyFlow(const SurveyFlowRequest& request, std::ostream& out, std::ostr
                   angles.upwash_deg, angles.sidewash_deg);
     out << line;
   }
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace storesep::cli

@@ -131,7 +131,7 @@ int RunSurveyLoads(const SurveyLoadsRequest& request, std::ostream& out, std::os
                           {"cases", cases}}
                .dump(1)
         << '\n';
-    return 0;
+    return kExitOk;
   }
   char line[256];
   out << "# loads on store " << config.release->store << " at rest, Mach " << config.flight.mach
@@ -146,7 +146,7 @@ int RunSurveyLoads(const SurveyLoadsRequest& request, std::ostream& out, std::os
       out << line;
     }
   }
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace storesep::cli

@@ -97,7 +97,7 @@ int RunSurveyWing(const SurveyWingRequest& request, std::ostream& out, std::ostr
                                            {"cc_y_over_cref", p.cc_y_over_cref}});
     }
     out << result.dump(2) << '\n';
-    return 0;
+    return kExitOk;
   }
   char line[256];
   std::snprintf(line, sizeof line, "# Mach %.3f, alpha %.3f deg: wing-pylon vortex lattice, %d vortices (+ images)\n",
@@ -120,7 +120,7 @@ int RunSurveyWing(const SurveyWingRequest& request, std::ostream& out, std::ostr
                   p.depth_over_height, p.cc_y_over_cref);
     out << line;
   }
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace storesep::cli

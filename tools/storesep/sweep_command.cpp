@@ -6,13 +6,11 @@
 
 #include "engine/trajectory/simulate.hpp"
 #include "sweep/study_runner.hpp"
+#include "tools/storesep/exit_codes.hpp"
 
 namespace storesep::cli {
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitInvalidInput = 2;
-constexpr int kExitRunsFailed = 3;
 
 }  // namespace
 
@@ -42,7 +40,7 @@ int RunSweep(const SweepRequest& request, std::ostream& out, std::ostream& err, 
   sweep::StudyOptions options;
   options.threads = request.threads;
   options.make_run = CliRunFunction();
-  options.info = {request.software_version, request.build_type, CliRunFunctionName()};
+  options.info = {.run_function = CliRunFunctionName()};
   options.progress = &err;
   options.progress_terminal = err_is_terminal;
   sweep::StudyOutcome outcome;

@@ -13,8 +13,6 @@ struct SweepRequest {
   std::string spec_file;
   std::string output;
   int threads = 0;  ///< 0: all cores
-  std::string software_version;  ///< written to the results file
-  std::string build_type;
 };
 
 /// The trajectory the CLI runs: trajectory::SimulateTrajectory with one workspace per worker
@@ -23,8 +21,8 @@ sweep::RunFunctionFactory CliRunFunction();
 /// The name written to the results file's run_function attribute.
 const char* CliRunFunctionName();
 
-/// Exit status: 0 all runs succeeded, 2 invalid spec or unusable output, 3 some runs failed (their
-/// status and message are in the file), 1 internal error.
+/// Exit status (exit_codes.hpp): ok, invalid_input (spec or output), runs_failed (their status and
+/// message are in the file), internal_error.
 int RunSweep(const SweepRequest& request, std::ostream& out, std::ostream& err, bool err_is_terminal);
 
 }  // namespace storesep::cli

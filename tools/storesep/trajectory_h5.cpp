@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "sweep/hdf5_handles.hpp"
+#include "sweep/result_fields.hpp"
+#include "sweep/results_file.hpp"
 
 namespace storesep::cli {
 namespace {
@@ -26,6 +28,31 @@ Handle WriteVector(hid_t parent, const std::string& name, const std::vector<doub
   return dataset;
 }
 
+void WriteField(hid_t file, const char* name, const sweep::FieldValue& value) {
+  std::visit(
+      [&](const auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, std::uint64_t>) {
+          WriteAttribute(file, name, static_cast<std::int64_t>(v));
+        } else {
+          WriteAttribute(file, name, v);
+        }
+      },
+      value);
+}
+
+// Names of the first single-run files, kept beside the unified ones for the tools that read them.
+void WriteLegacyClearanceAliases(hid_t file, const trajectory::TrajectoryResult& result) {
+  const trajectory::ClearanceSummary& c = result.clearance;
+  WriteAttribute(file, "clearance_min_distance_m", c.min_distance_m);
+  WriteAttribute(file, "clearance_t_min_s", c.t_min_s);
+  WriteAttribute(file, "clearance_nearest_component", c.nearest_component);
+  WriteAttribute(file, "clearance_collision_component", c.collision_component);
+  WriteAttribute(file, "clearance_collision_t_s", c.collision_t_s);
+  WriteAttribute(file, "clearance_verdict", std::string(trajectory::VerdictName(trajectory::VerdictOf(result))));
+  WriteAttribute(file, "clearance_first_failed_criterion", c.verdict.first_failed);
+}
+
 }  // namespace
 
 void WriteTrajectoryH5(const trajectory::TrajectoryResult& result, const std::string& config_text,
@@ -33,32 +60,20 @@ void WriteTrajectoryH5(const trajectory::TrajectoryResult& result, const std::st
   const std::string temporary = path + ".tmp";
   {
     Handle file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create " + temporary);
-    WriteAttribute(file, "status", trajectory::TrajectoryStatusName(result.status));
-    WriteAttribute(file, "message", result.message);
-    WriteAttribute(file, "t_end_s", result.t_end_s);
-    WriteAttribute(file, "derivative_evaluations", static_cast<std::int64_t>(result.derivative_evaluations));
-    WriteAttribute(file, "end_of_stroke_reached", static_cast<std::int64_t>(result.end_of_stroke.reached));
-    WriteAttribute(file, "end_of_stroke_t_s", result.end_of_stroke.t_s);
-    WriteAttribute(file, "end_of_stroke_w_mps", result.end_of_stroke.w_mps);
-    WriteAttribute(file, "end_of_stroke_q_radps", result.end_of_stroke.q_radps);
-    WriteAttribute(file, "max_abs_dtheta_rad", result.maxima.max_abs_dtheta_rad);
-    WriteAttribute(file, "max_abs_dpsi_rad", result.maxima.max_abs_dpsi_rad);
-    WriteAttribute(file, "max_abs_dphi_rad", result.maxima.max_abs_dphi_rad);
-    WriteAttribute(file, "max_abs_q_radps", result.maxima.max_abs_q_radps);
+    WriteAttribute(file, "format", std::string(kTrajectoryFormat));
+    WriteAttribute(file, "format_version", kTrajectoryFormatVersion);
+    sweep::WriteBuildAttributes(file);
+    // Every per-run field of a study's /runs that a trajectory result has, under the same name.
+    const sweep::ResultRow row = sweep::ResultRowOf(result);
+    const auto fields = sweep::TrajectoryResultFields();
+    for (std::size_t f = 0; f < fields.size(); ++f) WriteField(file, fields[f].name, row[f]);
     WriteAttribute(file, "config_json", config_text);
     if (result.clearance.evaluated) {
-      const trajectory::ClearanceSummary& c = result.clearance;
       std::string names;
-      for (const auto& component : c.components) names += (names.empty() ? "" : ",") + component.name;
+      for (const auto& component : result.clearance.components) names += (names.empty() ? "" : ",") + component.name;
       // The history's nearest_component channel indexes this comma-separated list.
       WriteAttribute(file, "clearance_component_names", names);
-      WriteAttribute(file, "clearance_min_distance_m", c.min_distance_m);
-      WriteAttribute(file, "clearance_t_min_s", c.t_min_s);
-      WriteAttribute(file, "clearance_nearest_component", c.nearest_component);
-      WriteAttribute(file, "clearance_collision_component", c.collision_component);
-      WriteAttribute(file, "clearance_collision_t_s", c.collision_t_s);
-      WriteAttribute(file, "clearance_verdict", std::string(c.verdict.safe ? "safe" : "unsafe"));
-      WriteAttribute(file, "clearance_first_failed_criterion", c.verdict.first_failed);
+      WriteLegacyClearanceAliases(file, result);
     }
 
     Handle time = WriteVector(file, "t_s", result.history.t_s, "s");

@@ -5,11 +5,13 @@
 #include <ostream>
 
 #include "engine/common/units.hpp"
+#include "sweep/result_fields.hpp"
 
 namespace storesep::cli {
 namespace {
 
-nlohmann::json ClearanceJson(const trajectory::ClearanceSummary& c) {
+nlohmann::json ClearanceJson(const trajectory::TrajectoryResult& r) {
+  const trajectory::ClearanceSummary& c = r.clearance;
   if (!c.evaluated) return nullptr;
   // JSON has no infinity: a component never evaluated has a null distance.
   const auto distance = [](bool evaluated, double d) { return evaluated ? nlohmann::json(d) : nlohmann::json(nullptr); };
@@ -35,11 +37,22 @@ nlohmann::json ClearanceJson(const trajectory::ClearanceSummary& c) {
           {"collision", c.collision},
           {"collision_component", c.collision_component},
           {"collision_t_s", c.collision_t_s},
-          {"verdict", c.verdict.safe ? "safe" : "unsafe"},
+          {"verdict", trajectory::VerdictName(trajectory::VerdictOf(r))},
           {"first_failed_criterion", c.verdict.first_failed},
           {"criteria", criteria},
           {"components", components},
           {"distance_evaluations", c.distance_evaluations}};
+}
+
+void PrintVerdict(const trajectory::TrajectoryResult& r, std::ostream& out) {
+  const trajectory::Verdict verdict = trajectory::VerdictOf(r);
+  if (verdict == trajectory::Verdict::kNone) return;
+  out << "verdict: " << trajectory::VerdictName(verdict);
+  if (verdict == trajectory::Verdict::kUnsafe) out << " (first failed: " << r.clearance.verdict.first_failed << ")";
+  if (verdict == trajectory::Verdict::kUndetermined) {
+    out << " (the trajectory did not finish: " << trajectory::TrajectoryStatusName(r.status) << ")";
+  }
+  out << '\n';
 }
 
 void PrintClearance(const trajectory::ClearanceSummary& c, std::ostream& out) {
@@ -65,9 +78,7 @@ void PrintClearance(const trajectory::ClearanceSummary& c, std::ostream& out) {
     }
     out << line;
   }
-  out << "verdict: " << (c.verdict.safe ? "safe" : "unsafe");
-  if (!c.verdict.safe) out << " (first failed: " << c.verdict.first_failed << ")";
-  out << '\n';
+  out << "criteria:\n";
   for (const auto& outcome : c.verdict.outcomes) {
     out << "  " << (outcome.passed ? "pass " : "FAIL ") << outcome.name << ": " << outcome.detail << '\n';
   }
@@ -93,7 +104,7 @@ bool WriteHistoryCsv(const trajectory::TimeHistory& history, const std::string& 
 nlohmann::json TrajectoryJson(const trajectory::TrajectoryResult& r) {
   nlohmann::json history = {{"t_s", r.history.t_s}};
   for (const auto& channel : r.history.channels) history[channel.name] = channel.values;
-  return {{"status", trajectory::TrajectoryStatusName(r.status)},
+  nlohmann::json document = {{"status", trajectory::TrajectoryStatusName(r.status)},
           {"message", r.message},
           {"t_end_s", r.t_end_s},
           {"derivative_evaluations", r.derivative_evaluations},
@@ -110,8 +121,15 @@ nlohmann::json TrajectoryJson(const trajectory::TrajectoryResult& r) {
             {"max_abs_dphi_deg", units::RadiansToDegrees(r.maxima.max_abs_dphi_rad)},
             {"max_abs_q_degps", units::RadiansToDegrees(r.maxima.max_abs_q_radps)},
             {"max_abs_r_degps", units::RadiansToDegrees(r.maxima.max_abs_r_radps)}}},
-          {"clearance", ClearanceJson(r.clearance)},
+          {"clearance", ClearanceJson(r)},
           {"history", history}};
+  // The unified result fields, named as a study's /runs datasets (NaN prints as null).
+  const sweep::ResultRow row = sweep::ResultRowOf(r);
+  const auto fields = sweep::TrajectoryResultFields();
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    std::visit([&](const auto& value) { document[fields[f].name] = value; }, row[f]);
+  }
+  return document;
 }
 
 void PrintTrajectorySummary(const trajectory::TrajectoryResult& r, std::ostream& out) {
@@ -143,6 +161,7 @@ void PrintTrajectorySummary(const trajectory::TrajectoryResult& r, std::ostream&
                 units::RadiansToDegrees(r.maxima.max_abs_q_radps));
   out << line;
   PrintClearance(r.clearance, out);
+  PrintVerdict(r, out);
 }
 
 }  // namespace storesep::cli

@@ -1,0 +1,72 @@
+#include "engine/trajectory/history_channels.hpp"
+
+#include "engine/common/units.hpp"
+
+namespace storesep::trajectory {
+namespace {
+
+using units::RadiansToDegrees;
+
+constexpr HistoryChannelDefinition kChannels[] = {
+    {"dxi_m", "m", "CG displacement from carriage, forward (aircraft frame)",
+     [](const OutputSample& s) { return s.dp_cg_A.x(); }},
+    {"deta_m", "m", "CG displacement from carriage, right", [](const OutputSample& s) { return s.dp_cg_A.y(); }},
+    {"dzeta_m", "m", "CG displacement from carriage, down", [](const OutputSample& s) { return s.dp_cg_A.z(); }},
+    {"dpsi_deg", "deg", "yaw change from carriage, nose right (report fig 9)",
+     [](const OutputSample& s) { return RadiansToDegrees(s.dpsi_rad); }},
+    {"dtheta_deg", "deg", "pitch change from carriage, nose up",
+     [](const OutputSample& s) { return RadiansToDegrees(s.dtheta_rad); }},
+    {"dphi_deg", "deg", "roll change from carriage, right wing down",
+     [](const OutputSample& s) { return RadiansToDegrees(s.dphi_rad); }},
+    {"vxi_mps", "m/s", "CG velocity relative to the aircraft, forward", [](const OutputSample& s) { return s.v_cg_A.x(); }},
+    {"veta_mps", "m/s", "CG velocity relative to the aircraft, right", [](const OutputSample& s) { return s.v_cg_A.y(); }},
+    {"vzeta_mps", "m/s", "CG velocity relative to the aircraft, down", [](const OutputSample& s) { return s.v_cg_A.z(); }},
+    {"p_degps", "deg/s", "roll rate (body x)", [](const OutputSample& s) { return RadiansToDegrees(s.w_AB_B.x()); }},
+    {"q_degps", "deg/s", "pitch rate (body y), nose up", [](const OutputSample& s) { return RadiansToDegrees(s.w_AB_B.y()); }},
+    {"r_degps", "deg/s", "yaw rate (body z), nose right", [](const OutputSample& s) { return RadiansToDegrees(s.w_AB_B.z()); }},
+    {"alpha_deg", "deg", "store angle of attack of the free stream it sees",
+     [](const OutputSample& s) { return RadiansToDegrees(s.loads->alpha_rad); }},
+    {"beta_deg", "deg", "store sideslip, air from the right positive",
+     [](const OutputSample& s) { return RadiansToDegrees(s.loads->beta_rad); }},
+    {"CN", "1", "normal-force coefficient on S_R, up positive (report eq 68)",
+     [](const OutputSample& s) { return s.loads->total.normal; }},
+    {"CY", "1", "side-force coefficient on S_R", [](const OutputSample& s) { return s.loads->total.side; }},
+    {"Cm", "1", "pitching-moment coefficient on S_R l_R about the moment center",
+     [](const OutputSample& s) { return s.loads->total.pitch; }},
+    {"Cn", "1", "yawing-moment coefficient", [](const OutputSample& s) { return s.loads->total.yaw; }},
+    {"Cl", "1", "rolling-moment coefficient", [](const OutputSample& s) { return s.loads->total.roll; }},
+    {"CN_buoyancy", "1", "normal force: buoyancy (report eq 42-45)",
+     [](const OutputSample& s) { return s.loads->body.buoyancy.normal; }},
+    {"CN_slender_body", "1", "normal force: slender body (eq 46-49)",
+     [](const OutputSample& s) { return s.loads->body.slender_body.normal; }},
+    {"CN_crossflow", "1", "normal force: viscous crossflow (eq 51-55)",
+     [](const OutputSample& s) { return s.loads->body.crossflow.normal; }},
+    {"CN_empennage", "1", "normal force: empennage (report 5.3, App. I)",
+     [](const OutputSample& s) { return s.loads->empennage.normal; }},
+    {"Cm_buoyancy", "1", "pitching moment: buoyancy", [](const OutputSample& s) { return s.loads->body.buoyancy.pitch; }},
+    {"Cm_slender_body", "1", "pitching moment: slender body",
+     [](const OutputSample& s) { return s.loads->body.slender_body.pitch; }},
+    {"Cm_crossflow", "1", "pitching moment: viscous crossflow",
+     [](const OutputSample& s) { return s.loads->body.crossflow.pitch; }},
+    {"Cm_empennage", "1", "pitching moment: empennage", [](const OutputSample& s) { return s.loads->empennage.pitch; }},
+    {"q_inf_s_Pa", "Pa", "dynamic pressure the store sees (report eq 69)",
+     [](const OutputSample& s) { return s.loads->dynamic_pressure_Pa; }},
+    {"miss_distance_m", "m", "distance to the nearest counting airframe component (NaN when none counts)",
+     [](const OutputSample& s) { return s.clearance.miss_distance_m; }},
+    {"nearest_component", "index",
+     "index of that component in the clearance summary's component list (-1 when none counts)",
+     [](const OutputSample& s) { return static_cast<double>(s.clearance.nearest_component); }},
+};
+
+}  // namespace
+
+std::span<const HistoryChannelDefinition> HistoryChannelDefinitions() { return kChannels; }
+
+const HistoryChannelDefinition* FindHistoryChannel(std::string_view name) {
+  for (const auto& channel : kChannels) {
+    if (name == channel.name) return &channel;
+  }
+  return nullptr;
+}
+
+}  // namespace storesep::trajectory

@@ -1,0 +1,42 @@
+#pragma once
+// The channels of a trajectory's time history, each defined once: its name (which carries its
+// unit), unit, meaning and how its value follows from one output sample. Recorder, results
+// writers, `storesep schema results` and the channel checks of study specs all read this table.
+// Positions and velocities in the aircraft frame A (ξ forward, η right, ζ down); body rates in
+// the store body frame B; angles in degrees at this edge.
+
+#include <span>
+#include <string_view>
+
+#include "engine/clearance/clearance_tracker.hpp"
+#include "engine/common/vector_types.hpp"
+#include "engine/trajectory/store_aerodynamics.hpp"
+
+namespace storesep::trajectory {
+
+/// Everything a channel may read at one output time.
+struct OutputSample {
+  Vec3 dp_cg_A = Vec3::Zero();  ///< CG displacement from its carriage position, m
+  double dpsi_rad = 0.0;        ///< attitude change from carriage (report fig 9): yaw, nose right
+  double dtheta_rad = 0.0;      ///< pitch, nose up
+  double dphi_rad = 0.0;        ///< roll, right wing down
+  Vec3 v_cg_A = Vec3::Zero();   ///< CG velocity relative to the aircraft, m/s
+  Vec3 w_AB_B = Vec3::Zero();   ///< body rates p, q, r, rad/s
+  const AerodynamicLoads* loads = nullptr;  ///< the loads at this sample (never null when recorded)
+  clearance::ClearanceSample clearance;     ///< nearest counting component (none: NaN, -1)
+};
+
+struct HistoryChannelDefinition {
+  const char* name;         ///< e.g. "dzeta_m"
+  const char* unit;         ///< e.g. "m"; "1" for coefficients, "index" for component indices
+  const char* description;  ///< one line for `storesep schema results` and the layout document
+  double (*value)(const OutputSample&);
+};
+
+/// Every channel a trajectory records, in recording order.
+std::span<const HistoryChannelDefinition> HistoryChannelDefinitions();
+
+/// The channel named `name`, or null.
+const HistoryChannelDefinition* FindHistoryChannel(std::string_view name);
+
+}  // namespace storesep::trajectory

@@ -1,0 +1,170 @@
+#include "sweep/result_fields.hpp"
+
+#include <limits>
+#include <stdexcept>
+
+#include "sweep/hashing.hpp"
+#include "sweep/run_outcome.hpp"
+
+namespace storesep::sweep {
+namespace {
+
+using trajectory::TrajectoryResult;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Quantities that exist only when something happened (the stroke ended, a component counted, a
+// trajectory produced samples) are NaN or empty otherwise, never a misleading zero.
+bool Ran(const TrajectoryResult& r) { return !r.history.t_s.empty(); }
+bool StrokeEnded(const TrajectoryResult& r) { return r.end_of_stroke.reached; }
+bool AnyComponentCounted(const TrajectoryResult& r) {
+  return r.clearance.evaluated && !r.clearance.nearest_component.empty();
+}
+bool Collided(const TrajectoryResult& r) { return r.clearance.evaluated && r.clearance.collision; }
+
+FieldValue Int(long long value) { return static_cast<std::int64_t>(value); }
+
+const ResultField kResultFields[] = {
+    {field_name::kStatus, FieldType::kString, "",
+     "how the trajectory ended: reached_end_time, collision, nonfinite_state, step_too_small, invalid_input, "
+     "internal_error",
+     [](const TrajectoryResult& r) -> FieldValue { return std::string(trajectory::TrajectoryStatusName(r.status)); }},
+    {field_name::kMessage, FieldType::kString, "", "the reason for the status",
+     [](const TrajectoryResult& r) -> FieldValue { return r.message; }},
+    {field_name::kTEnd, FieldType::kFloat64, "s", "time the trajectory ended",
+     [](const TrajectoryResult& r) -> FieldValue { return r.t_end_s; }},
+    {"derivative_evaluations", FieldType::kInt64, "1", "load evaluations of the integrator",
+     [](const TrajectoryResult& r) { return Int(r.derivative_evaluations); }},
+    {"accepted_steps", FieldType::kInt64, "1", "accepted integrator steps",
+     [](const TrajectoryResult& r) { return Int(r.accepted_steps); }},
+    {"end_of_stroke_reached", FieldType::kInt64, "1", "1 if the ejector stroke ended",
+     [](const TrajectoryResult& r) { return Int(r.end_of_stroke.reached ? 1 : 0); }},
+    {"end_of_stroke_t_s", FieldType::kFloat64, "s", "time the last ejector foot ended its stroke (NaN when not reached)",
+     [](const TrajectoryResult& r) -> FieldValue { return StrokeEnded(r) ? r.end_of_stroke.t_s : kNaN; }},
+    {"end_of_stroke_w_mps", FieldType::kFloat64, "m/s",
+     "velocity of the moment center along the store's body z axis then, positive down (NaN when not reached)",
+     [](const TrajectoryResult& r) -> FieldValue { return StrokeEnded(r) ? r.end_of_stroke.w_mps : kNaN; }},
+    {"end_of_stroke_q_radps", FieldType::kFloat64, "rad/s", "pitch rate then, nose up (NaN when not reached)",
+     [](const TrajectoryResult& r) -> FieldValue { return StrokeEnded(r) ? r.end_of_stroke.q_radps : kNaN; }},
+    {"max_abs_dtheta_rad", FieldType::kFloat64, "rad", "largest |pitch change| over the output samples (NaN without a history)",
+     [](const TrajectoryResult& r) -> FieldValue { return Ran(r) ? r.maxima.max_abs_dtheta_rad : kNaN; }},
+    {"max_abs_dpsi_rad", FieldType::kFloat64, "rad", "largest |yaw change|",
+     [](const TrajectoryResult& r) -> FieldValue { return Ran(r) ? r.maxima.max_abs_dpsi_rad : kNaN; }},
+    {"max_abs_dphi_rad", FieldType::kFloat64, "rad", "largest |roll change|",
+     [](const TrajectoryResult& r) -> FieldValue { return Ran(r) ? r.maxima.max_abs_dphi_rad : kNaN; }},
+    {"max_abs_q_radps", FieldType::kFloat64, "rad/s", "largest |pitch rate|",
+     [](const TrajectoryResult& r) -> FieldValue { return Ran(r) ? r.maxima.max_abs_q_radps : kNaN; }},
+    {"max_abs_r_radps", FieldType::kFloat64, "rad/s", "largest |yaw rate|",
+     [](const TrajectoryResult& r) -> FieldValue { return Ran(r) ? r.maxima.max_abs_r_radps : kNaN; }},
+    {"miss_distance_m", FieldType::kFloat64, "m",
+     "minimum distance from the released store to the airframe over the trajectory, refined between integrator "
+     "steps, after the stroke exclusion of /clearance/stroke_exclusion; NaN when no component was ever evaluated",
+     [](const TrajectoryResult& r) -> FieldValue { return AnyComponentCounted(r) ? r.clearance.min_distance_m : kNaN; }},
+    {"miss_t_s", FieldType::kFloat64, "s", "time of that minimum (NaN with it)",
+     [](const TrajectoryResult& r) -> FieldValue { return AnyComponentCounted(r) ? r.clearance.t_min_s : kNaN; }},
+    {"miss_component", FieldType::kString, "",
+     "the component of that minimum (fuselage, wing, a pylon P1 or its right-wing image P1_image, a rack, a "
+     "store, a fin S2_fin1); empty with a NaN distance",
+     [](const TrajectoryResult& r) -> FieldValue {
+       return AnyComponentCounted(r) ? r.clearance.nearest_component : std::string();
+     }},
+    {"collision_component", FieldType::kString, "", "what the store hit (status collision); empty otherwise",
+     [](const TrajectoryResult& r) -> FieldValue { return Collided(r) ? r.clearance.collision_component : std::string(); }},
+    {"collision_t_s", FieldType::kFloat64, "s", "when it hit; NaN otherwise",
+     [](const TrajectoryResult& r) -> FieldValue { return Collided(r) ? r.clearance.collision_t_s : kNaN; }},
+    {"verdict", FieldType::kString, "",
+     "safe or unsafe against the separation criteria, only for a finished trajectory (reached_end_time or "
+     "collision); undetermined for every failed run; empty for a finished run with no airframe to clear",
+     [](const TrajectoryResult& r) -> FieldValue { return std::string(trajectory::VerdictName(trajectory::VerdictOf(r))); }},
+    {"first_failed_criterion", FieldType::kString, "",
+     "for unsafe runs, the first criterion that failed, in the order no_collision, min_miss_distance, "
+     "vertical_displacement, max_abs_pitch, max_abs_yaw, max_abs_roll, max_abs_pitch_rate; empty otherwise",
+     [](const TrajectoryResult& r) -> FieldValue {
+       return trajectory::VerdictOf(r) == trajectory::Verdict::kUnsafe ? r.clearance.verdict.first_failed : std::string();
+     }},
+};
+
+const PlanField kPlanFields[] = {
+    {"sweep_point", FieldType::kInt64, "1", "position in the design (run = sweep_point x samples + sample)",
+     [](const PlannedRunFacts& f) { return Int(static_cast<long long>(f.sweep_point)); }},
+    {"sample", FieldType::kInt64, "1", "Monte Carlo sample of the design point",
+     [](const PlannedRunFacts& f) { return Int(static_cast<long long>(f.sample)); }},
+    {"seed", FieldType::kUInt64, "1",
+     "master seed; the run's draws are Philox4x64-10 with key (seed, FNV-1a-64(parameter name)), counter (run, 0, 0, 0)",
+     [](const PlannedRunFacts& f) -> FieldValue { return f.seed; }},
+    {"cache_key", FieldType::kString, "", "AirframeFlow cache key (16 hex digits); empty for invalid runs",
+     [](const PlannedRunFacts& f) -> FieldValue { return f.cache_key; }},
+    {"flow_index", FieldType::kInt64, "1", "row of /flows; -1 for invalid runs",
+     [](const PlannedRunFacts& f) -> FieldValue { return f.flow_index; }},
+    {field_name::kTimeValidLength, FieldType::kInt64, "1",
+     "number of leading /time samples the run filled; the rest of its history row is NaN",
+     [](const PlannedRunFacts& f) -> FieldValue { return f.time_valid_length; }},
+};
+
+const FlowField kFlowFields[] = {
+    {"mach", FieldType::kFloat64, "1", "free-stream Mach number", [](const FlowFacts& f) -> FieldValue { return f.mach; }},
+    {"alpha_deg", FieldType::kFloat64, "deg", "aircraft angle of attack",
+     [](const FlowFacts& f) -> FieldValue { return f.alpha_deg; }},
+    {"released_store", FieldType::kString, "", "the store removed from the airframe field (primary interference)",
+     [](const FlowFacts& f) -> FieldValue { return f.released_store; }},
+    {"cache_key", FieldType::kString, "", "AirframeFlow cache key (16 hex digits)",
+     [](const FlowFacts& f) -> FieldValue { return f.cache_key; }},
+    {"config_json", FieldType::kString, "", "the resolved configuration of the group's first run",
+     [](const FlowFacts& f) -> FieldValue { return f.config_json; }},
+    {"run_count", FieldType::kInt64, "1", "runs that share this flow",
+     [](const FlowFacts& f) -> FieldValue { return f.run_count; }},
+};
+
+}  // namespace
+
+std::span<const FlowField> FlowFields() { return kFlowFields; }
+
+const char* FieldTypeName(FieldType type) {
+  switch (type) {
+    case FieldType::kFloat64: return "float64";
+    case FieldType::kInt64: return "int64";
+    case FieldType::kUInt64: return "uint64";
+    case FieldType::kString: return "string";
+  }
+  return "string";
+}
+
+std::span<const ResultField> TrajectoryResultFields() { return kResultFields; }
+std::span<const PlanField> PlanFields() { return kPlanFields; }
+
+ResultRow ResultRowOf(const TrajectoryResult& result) {
+  ResultRow row;
+  row.reserve(std::size(kResultFields));
+  for (const ResultField& f : kResultFields) row.push_back(f.read(result));
+  return row;
+}
+
+std::size_t ResultFieldIndex(std::string_view name) {
+  for (std::size_t i = 0; i < std::size(kResultFields); ++i) {
+    if (name == kResultFields[i].name) return i;
+  }
+  throw std::logic_error("no result field named " + std::string(name));
+}
+
+const std::string& StringField(const ResultRow& row, std::string_view name) {
+  return std::get<std::string>(row.at(ResultFieldIndex(name)));
+}
+
+bool RowIsFailure(const ResultRow& row) {
+  const std::string& status = StringField(row, field_name::kStatus);
+  for (const auto candidate : trajectory::kAllTrajectoryStatuses) {
+    if (status == trajectory::TrajectoryStatusName(candidate)) return IsFailure(candidate);
+  }
+  return true;  // a status this build does not know is not an answer it can vouch for
+}
+
+std::uint64_t ResultTableSignature() {
+  std::uint64_t hash = HashString("storesep result fields");
+  for (const ResultField& f : kResultFields) {
+    hash = HashString(f.name, hash);
+    hash = HashString(FieldTypeName(f.type), hash);
+  }
+  return hash;
+}
+
+}  // namespace storesep::sweep

@@ -1,0 +1,137 @@
+// The one table of result fields: the verdict a failed run can carry, the NaN of quantities that
+// did not happen, unique names, and the completion log's round trip through the table.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include "sweep/completion_log.hpp"
+#include "sweep/result_fields.hpp"
+#include "sweep_test_support.hpp"
+
+namespace storesep::sweep {
+namespace {
+
+using trajectory::TrajectoryResult;
+using trajectory::TrajectoryStatus;
+
+// A result whose criteria all held, with `status`.
+TrajectoryResult JudgedSafe(TrajectoryStatus status) {
+  TrajectoryResult r;
+  r.status = status;
+  r.message = "m";
+  r.history.t_s = {0.0, 0.1};
+  r.history.channels = {{"dzeta_m", "m", {0.0, 0.05}}, {"CN", "1", {0.1, 0.2}}};
+  r.clearance.evaluated = true;
+  r.clearance.min_distance_m = 0.07;
+  r.clearance.nearest_component = "P1";
+  r.clearance.verdict.safe = true;
+  return r;
+}
+
+std::string Field(const TrajectoryResult& r, const char* name) { return StringField(ResultRowOf(r), name); }
+
+TEST(ResultFields, NoRunThatFailedIsEverSafe) {
+  for (const auto status : trajectory::kAllTrajectoryStatuses) {
+    const TrajectoryResult r = JudgedSafe(status);
+    const std::string verdict = Field(r, "verdict");
+    if (trajectory::IsFinished(status)) {
+      EXPECT_EQ(verdict, "safe") << trajectory::TrajectoryStatusName(status);
+    } else {
+      EXPECT_EQ(verdict, "undetermined") << trajectory::TrajectoryStatusName(status);
+      EXPECT_EQ(Field(r, "first_failed_criterion"), "");
+    }
+  }
+  // A failed run that never reached a clearance model is undetermined as well.
+  TrajectoryResult never_started;
+  never_started.status = TrajectoryStatus::kInvalidInput;
+  EXPECT_EQ(Field(never_started, "verdict"), "undetermined");
+}
+
+TEST(ResultFields, FinishedRunsAreSafeUnsafeOrWithoutVerdict) {
+  TrajectoryResult unsafe = JudgedSafe(TrajectoryStatus::kCollision);
+  unsafe.clearance.verdict.safe = false;
+  unsafe.clearance.verdict.first_failed = "no_collision";
+  EXPECT_EQ(Field(unsafe, "verdict"), "unsafe");
+  EXPECT_EQ(Field(unsafe, "first_failed_criterion"), "no_collision");
+  TrajectoryResult store_alone = JudgedSafe(TrajectoryStatus::kReachedEndTime);
+  store_alone.clearance = {};
+  EXPECT_EQ(Field(store_alone, "verdict"), "");
+}
+
+TEST(ResultFields, WhatDidNotHappenIsNaNNotZero) {
+  TrajectoryResult r = JudgedSafe(TrajectoryStatus::kReachedEndTime);
+  r.end_of_stroke.reached = false;
+  r.end_of_stroke.t_s = 0.0;
+  r.clearance.nearest_component.clear();
+  const ResultRow row = ResultRowOf(r);
+  for (const char* name : {"end_of_stroke_t_s", "end_of_stroke_w_mps", "miss_distance_m", "collision_t_s"}) {
+    EXPECT_TRUE(std::isnan(std::get<double>(row[ResultFieldIndex(name)]))) << name;
+  }
+  r.history = {};
+  EXPECT_TRUE(std::isnan(std::get<double>(ResultRowOf(r)[ResultFieldIndex("max_abs_dtheta_rad")])));
+}
+
+TEST(ResultFields, NamesAreUniqueAndEveryFieldHasAUnitAndADescription) {
+  std::set<std::string> names;
+  for (const auto& f : PlanFields()) {
+    EXPECT_TRUE(names.insert(f.name).second) << f.name;
+    EXPECT_GT(std::string(f.description).size(), 10u) << f.name;
+  }
+  for (const auto& f : TrajectoryResultFields()) {
+    EXPECT_TRUE(names.insert(f.name).second) << f.name;
+    EXPECT_GT(std::string(f.description).size(), 10u) << f.name;
+    // Strings carry no unit; every number does ("1" for counts).
+    EXPECT_EQ(f.type == FieldType::kString, std::string(f.unit).empty()) << f.name;
+  }
+}
+
+TEST(CompletionLog, ARecordIsTheResultRowAndTheKeptChannels) {
+  const auto folder = testing::ScratchFolder("log_round_trip");
+  const auto path = folder / "out.h5.log";
+  TrajectoryResult r = JudgedSafe(TrajectoryStatus::kNonfiniteState);
+  r.end_of_stroke = {true, 0.05, 3.0, 0.2};
+  {
+    CompletionLog log(path, 42, 3);
+    log.Append({2, r}, {"dzeta_m"});
+    log.Flush(true);
+  }
+  const auto index = IndexCompletionLog(path);
+  ASSERT_TRUE(index);
+  EXPECT_EQ(index->logged, 1u);
+  std::ifstream in(path, std::ios::binary);
+  const LoggedRun logged = ReadLoggedRun(in, index->offset_of_run[2], path.string());
+  EXPECT_EQ(logged.run_id, 2u);
+  const ResultRow expected = ResultRowOf(r);
+  ASSERT_EQ(logged.fields.size(), expected.size());
+  for (std::size_t f = 0; f < expected.size(); ++f) {
+    const auto* number = std::get_if<double>(&expected[f]);
+    if (number && std::isnan(*number)) {
+      EXPECT_TRUE(std::isnan(std::get<double>(logged.fields[f]))) << TrajectoryResultFields()[f].name;
+    } else {
+      EXPECT_EQ(logged.fields[f], expected[f]) << TrajectoryResultFields()[f].name;
+    }
+  }
+  EXPECT_TRUE(RowIsFailure(logged.fields));
+  ASSERT_EQ(logged.history.channels.size(), 1u);
+  EXPECT_EQ(logged.history.channels[0].name, "dzeta_m");
+  EXPECT_EQ(logged.history.channels[0].values, r.history.channels[0].values);
+}
+
+TEST(CompletionLog, ALogOfAnotherVersionIsRefusedWithAMessage) {
+  const auto folder = testing::ScratchFolder("log_other_version");
+  const auto path = folder / "out.h5.log";
+  std::ofstream(path, std::ios::binary) << std::string("SSEPLOG2") << std::string(32, '\0');
+  try {
+    IndexCompletionLog(path);
+    FAIL() << "a version-2 log was accepted";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("another storesep version"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace storesep::sweep

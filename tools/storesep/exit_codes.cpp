@@ -1,0 +1,30 @@
+#include "tools/storesep/exit_codes.hpp"
+
+namespace storesep::cli {
+namespace {
+
+constexpr ExitCodeDefinition kExitCodes[] = {
+    {kExitOk, "ok", "the command did its job (for run and sweep: every trajectory finished, whatever its verdict)",
+     "all"},
+    {kExitInternalError, "internal_error",
+     "an environment fault or a bug: a file that cannot be written, an exception nothing expected; the message says "
+     "what",
+     "all"},
+    {kExitInvalidInput, "invalid_input",
+     "bad input: a configuration, spec or results file that breaks a rule (the message names the file, the JSON "
+     "pointer and the rule), an unusable option or output path; nothing already computed is lost",
+     "all"},
+    {kExitRunsFailed, "runs_failed",
+     "the trajectory (run) or at least one run of the study (sweep) failed: it went non-finite, its integrator "
+     "gave up or its case could not be built; its verdict is undetermined and the results record its status and "
+     "message",
+     "run, sweep"},
+    {kExitNotReproduced, "not_reproduced",
+     "the recomputed run differs from the stored one (the output says where)", "rerun"},
+};
+
+}  // namespace
+
+std::span<const ExitCodeDefinition> ExitCodeDefinitions() { return kExitCodes; }
+
+}  // namespace storesep::cli
