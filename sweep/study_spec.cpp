@@ -7,6 +7,7 @@
 #include "engine/config/clearance_reader.hpp"
 #include "engine/config/json_file.hpp"
 #include "engine/config/json_reader.hpp"
+#include "engine/trajectory/history_channels.hpp"
 #include "sweep/parameters.hpp"
 #include "sweep/sobol.hpp"
 
@@ -387,6 +388,10 @@ OutputsSpec ReadOutputs(std::optional<ObjectReader> in) {
         const std::string pointer = in->PointerTo("channels") + "/" + std::to_string(i);
         if (!name.is_string() || name.get<std::string>().empty() || name.get<std::string>().find('/') != std::string::npos) {
           in->Errors().Add(pointer, name.dump(), "must be a channel name (non-empty, without \"/\")");
+        } else if (!trajectory::FindHistoryChannel(name.get<std::string>())) {
+          std::string known;
+          for (const auto& channel : trajectory::HistoryChannelDefinitions()) known += (known.empty() ? "" : ", ") + std::string(channel.name);
+          in->Errors().Add(pointer, name.dump(), "is not a history channel (one of " + known + ")");
         } else if (!seen.insert(name.get<std::string>()).second) {
           in->Errors().Add(pointer, name.dump(), "is listed twice");
         } else {

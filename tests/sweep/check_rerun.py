@@ -56,6 +56,26 @@ code, out, err = rerun(storesep, tampered, "--run", str(run), "--json")
 if code != 4 or '"bit_identical": false' not in out or '"differing_values": 1' not in out:
     fail(f"tampered file: exit {code}, expected 4 and one differing value:\n{out[-600:]}\n{err}")
 
+# A changed result field is reported too (every /runs field is compared, not only histories).
+tampered_field = f"{scratch}/tampered_field.h5"
+shutil.copyfile(results, tampered_field)
+with h5py.File(tampered_field, "r+") as f:
+    miss = f["runs/miss_distance_m"][:]
+    miss[run] = np.nextafter(miss[run], np.inf)
+    f["runs/miss_distance_m"][:] = miss
+code, out, err = rerun(storesep, tampered_field, "--run", str(run), "--json")
+if code != 4 or '"miss_distance_m"' not in out.split('"differing_fields"')[1][:200]:
+    fail(f"tampered result field: exit {code}, expected 4 naming miss_distance_m:\n{out[-600:]}\n{err}")
+
+# A file written by a build for another instruction set says so (its last bits may differ).
+other_build = f"{scratch}/other_build.h5"
+shutil.copyfile(results, other_build)
+with h5py.File(other_build, "r+") as f:
+    f.attrs["instruction_set"] = "x86_64 (baseline)"
+code, out, err = rerun(storesep, other_build, "--run", str(run))
+if code != 0 or "was written by a build for x86_64 (baseline)" not in err:
+    fail(f"another build's file: exit {code}, expected 0 and a warning naming its instruction set:\n{err}")
+
 # Bad requests.
 code, out, err = rerun(storesep, results, "--run", str(n_run))
 if code != 2 or "does not exist" not in err:

@@ -32,7 +32,7 @@ json StudyDocument() {
           {"monte_carlo", {{"samples", 50}, {"seed", 42},
                            {"dispersions", {{{"parameter", "ejection_velocity"}, {"normal", {{"mean", 10.0}, {"stddev", 1.0}}}},
                                             {{"parameter", "cg_x"}, {"uniform", {{"min", -0.1}, {"max", 0.1}}}}}}}},
-          {"outputs", {{"output_interval_s", 0.01}, {"channels", {"dzeta_m", "dtheta_deg", "w_mps"}}}}};
+          {"outputs", {{"output_interval_s", 0.01}, {"channels", {"dzeta_m", "dtheta_deg", "vzeta_mps"}}}}};
 }
 
 struct CountingBuilder {

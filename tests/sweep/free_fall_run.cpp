@@ -23,7 +23,7 @@ trajectory::TrajectoryResult FreeFallTrajectory(const config::Configuration& con
   const auto steps = static_cast<std::size_t>(std::floor(options.end_time_s / options.output_interval_s + 1e-9));
   result.history.channels = {{"dxi_m", "m", {}},       {"deta_m", "m", {}},         {"dzeta_m", "m", {}},
                              {"dphi_deg", "deg", {}},  {"dtheta_deg", "deg", {}},   {"dpsi_deg", "deg", {}},
-                             {"w_mps", "m/s", {}}};
+                             {"vzeta_mps", "m/s", {}}};
   for (std::size_t k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * options.output_interval_s;
     result.history.t_s.push_back(t);

@@ -45,6 +45,15 @@ TEST(StudySpec, ReportsEachStructuralErrorWithPointerAndRule) {
   EXPECT_EQ(ErrorsOf(spec), expected);
 }
 
+TEST(StudySpec, RejectsAnUnknownChannelListingTheKnownOnes) {
+  const json spec = {{"outputs", {{"channels", {"dzeta_m", "w_mps"}}}}};
+  const std::vector<std::string> errors = ErrorsOf(spec);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].rfind("studies/x.json: /outputs/channels/1 = \"w_mps\": is not a history channel (one of dxi_m, "
+                            "deta_m, dzeta_m,", 0), 0u) << errors[0];
+  EXPECT_NE(errors[0].find("nearest_component)"), std::string::npos) << errors[0];
+}
+
 TEST(StudySpec, RejectsUnknownKeysAndDesignMismatches) {
   const json spec = {{"sweeep", json::object()},
                      {"sweep", {{"design", "latin_hypercube"}, {"points", 8},
