@@ -1,5 +1,6 @@
 # Command-line entry point and its subcommands (CLI11 lives here, nowhere in engine/).
 add_library(storesep_cli
+  storesep/display_units.cpp
   storesep/exit_codes.cpp
   storesep/plan_command.cpp
   storesep/points_csv.cpp

@@ -12,6 +12,11 @@ storesep_add_test(NAME cli_validate_test
   LIBS storesep::cli
   LABELS end_to_end)
 
+storesep_add_test(NAME cli_display_units_test
+  SOURCES display_units_test.cpp
+  LIBS storesep::cli
+  LABELS unit)
+
 storesep_add_test(NAME cli_survey_flow_test
   SOURCES survey_flow_test.cpp
   LIBS storesep::cli

@@ -66,6 +66,10 @@ int main(int argc, char** argv) {
   run->add_option("config", run_request.config_file, "Configuration JSON file")->required();
   run->add_option("-o,--output", run_request.output_file, "Write the time history (.h5 or .csv)");
   run->add_flag("--json", run_request.json, "Print the summary and history as one JSON object");
+  std::string run_units = "SI";
+  run->add_option("--units", run_units, "Units of the text summary and a CSV history: SI or US (ft, ft/s, lbf/ft^2); JSON and .h5 stay SI")
+      ->check(CLI::IsMember({"SI", "US"}))
+      ->capture_default_str();
 
   storesep::cli::PlanRequest plan_request;
   bool plan_no_estimate = false;
@@ -87,6 +91,10 @@ int main(int argc, char** argv) {
   rerun->add_option("--run", rerun_request.run_id, "Run id (row of /runs)")->required();
   rerun->add_option("-o,--output", rerun_request.output_file, "Write the full time history (.h5 or .csv)");
   rerun->add_flag("--json", rerun_request.json, "Print the summary, history and reproduction check as one JSON object");
+  std::string rerun_units = "SI";
+  rerun->add_option("--units", rerun_units, "Units of the text summary and a CSV history: SI or US; JSON and .h5 stay SI")
+      ->check(CLI::IsMember({"SI", "US"}))
+      ->capture_default_str();
 
   storesep::cli::SchemaRequest schema_request;
   CLI::App* schema = app.add_subcommand("schema", "Print the result-field, history-channel or exit-code table");
@@ -109,8 +117,14 @@ int main(int argc, char** argv) {
       return storesep::cli::RunPlan(plan_request, std::cout, std::cerr);
     }
     if (*sweep) return storesep::cli::RunSweep(sweep_request, std::cout, std::cerr, isatty(STDERR_FILENO) != 0);
-    if (*run) return storesep::cli::RunTrajectory(run_request, std::cout, std::cerr);
-    if (*rerun) return storesep::cli::RerunStudyRun(rerun_request, std::cout, std::cerr);
+    if (*run) {
+      run_request.units = storesep::cli::ParseDisplayUnits(run_units);
+      return storesep::cli::RunTrajectory(run_request, std::cout, std::cerr);
+    }
+    if (*rerun) {
+      rerun_request.units = storesep::cli::ParseDisplayUnits(rerun_units);
+      return storesep::cli::RerunStudyRun(rerun_request, std::cout, std::cerr);
+    }
     if (*survey_loads) return storesep::cli::RunSurveyLoads(loads_request, std::cout, std::cerr);
     if (*survey_flow) return storesep::cli::RunSurveyFlow(flow_request, std::cout, std::cerr);
     if (*survey_wing) return storesep::cli::RunSurveyWing(wing_request, std::cout, std::cerr);

@@ -125,7 +125,7 @@ int RerunStudyRun(const RerunRequest& request, std::ostream& out, std::ostream& 
       err << "-o " << request.output_file << ": " << error.what() << '\n';
       return kExitInvalidInput;
     }
-  } else if (!request.output_file.empty() && !to_h5 && !WriteHistoryCsv(result.history, request.output_file)) {
+  } else if (!request.output_file.empty() && !to_h5 && !WriteHistoryCsv(result.history, request.output_file, request.units)) {
     err << "-o " << request.output_file << ": cannot write the file\n";
     return kExitInvalidInput;
   }
@@ -137,7 +137,7 @@ int RerunStudyRun(const RerunRequest& request, std::ostream& out, std::ostream& 
     out << document.dump(1) << '\n';
   } else {
     out << "run " << stored.run_id << " of " << request.results_file << ", inputs " << InputsJson(stored).dump() << '\n';
-    if (!result.history.t_s.empty()) PrintTrajectorySummary(result, out);
+    if (!result.history.t_s.empty()) PrintTrajectorySummary(result, request.units, out);
     else out << "status: " << trajectory::TrajectoryStatusName(result.status) << " (" << result.message << ")\n";
     PrintCheck(check, stored, out);
   }

@@ -8,6 +8,8 @@
 #include <iosfwd>
 #include <string>
 
+#include "tools/storesep/display_units.hpp"
+
 namespace storesep::cli {
 
 struct RerunRequest {
@@ -15,6 +17,7 @@ struct RerunRequest {
   std::uint64_t run_id = 0;
   std::string output_file;  ///< .h5 or .csv (the full history); empty: none
   bool json = false;
+  DisplayUnits units = DisplayUnits::kSI;  ///< of the text summary and a CSV history
 };
 
 /// Exit status: 0 reproduced bit for bit, 4 reproduced but the history or status differs from the

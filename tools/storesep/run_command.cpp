@@ -46,14 +46,14 @@ int RunTrajectory(const RunRequest& request, std::ostream& out, std::ostream& er
       err << "-o " << request.output_file << ": " << error.what() << '\n';
       return kExitInvalidInput;
     }
-  } else if (!request.output_file.empty() && !WriteHistoryCsv(result.history, request.output_file)) {
+  } else if (!request.output_file.empty() && !WriteHistoryCsv(result.history, request.output_file, request.units)) {
     err << "-o " << request.output_file << ": cannot write the file\n";
     return kExitInvalidInput;
   }
   if (request.json) {
     out << TrajectoryJson(result).dump(1) << '\n';
   } else {
-    PrintTrajectorySummary(result, out);
+    PrintTrajectorySummary(result, request.units, out);
   }
   // Exactly as a sweep judges its runs: a trajectory that did not finish has no answer.
   return trajectory::IsFinished(result.status) ? kExitOk : kExitRunsFailed;

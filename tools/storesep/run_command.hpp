@@ -5,16 +5,20 @@
 #include <iosfwd>
 #include <string>
 
+#include "tools/storesep/display_units.hpp"
+
 namespace storesep::cli {
 
 struct RunRequest {
   std::string config_file;
   std::string output_file;  ///< .h5 or .csv; empty: none
   bool json = false;
+  /// Of the text summary and a CSV history; JSON and .h5 stay SI (their names carry the units).
+  DisplayUnits units = DisplayUnits::kSI;
 };
 
-/// Exit status: 0 the trajectory ran (whatever its physical outcome), 2 invalid input, 1 the
-/// trajectory ended in internal_error.
+/// Exit status (exit_codes.hpp): ok when the trajectory finished (whatever its verdict),
+/// runs_failed when it did not (its verdict is undetermined), invalid_input, internal_error.
 int RunTrajectory(const RunRequest& request, std::ostream& out, std::ostream& err);
 
 }  // namespace storesep::cli

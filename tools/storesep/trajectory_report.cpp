@@ -55,24 +55,29 @@ void PrintVerdict(const trajectory::TrajectoryResult& r, std::ostream& out) {
   out << '\n';
 }
 
-void PrintClearance(const trajectory::ClearanceSummary& c, std::ostream& out) {
+void PrintClearance(const trajectory::ClearanceSummary& c, DisplayUnits units, std::ostream& out) {
   if (!c.evaluated) return;
   char line[320];
+  const auto length = [&](double metres) { return ToDisplay(metres, "m", units).value; };
+  const std::string length_unit = ToDisplay(0.0, "m", units).unit;
   if (!c.nearest_component.empty()) {
-    std::snprintf(line, sizeof line, "clearance: minimum %.4f m to %s at t %.5f s (store point %.3f %.3f %.3f m, component point %.3f %.3f %.3f m)\n",
-                  c.min_distance_m, c.nearest_component.c_str(), c.t_min_s, c.p_A_on_store_m[0], c.p_A_on_store_m[1],
-                  c.p_A_on_store_m[2], c.p_A_on_component_m[0], c.p_A_on_component_m[1], c.p_A_on_component_m[2]);
+    std::snprintf(line, sizeof line,
+                  "clearance: minimum %.4f %s to %s at t %.5f s (store point %.3f %.3f %.3f %s, component point %.3f %.3f %.3f %s)\n",
+                  length(c.min_distance_m), length_unit.c_str(), c.nearest_component.c_str(), c.t_min_s,
+                  length(c.p_A_on_store_m[0]), length(c.p_A_on_store_m[1]), length(c.p_A_on_store_m[2]),
+                  length_unit.c_str(), length(c.p_A_on_component_m[0]), length(c.p_A_on_component_m[1]),
+                  length(c.p_A_on_component_m[2]), length_unit.c_str());
     out << line;
   }
   if (c.collision) {
     std::snprintf(line, sizeof line, "collision: %s at t %.5f s\n", c.collision_component.c_str(), c.collision_t_s);
     out << line;
   }
-  out << "  component         kind      min_distance_m   t_s\n";
+  out << "  component         kind      " << DisplayName("min_distance_m", "m", units) << "   t_s\n";
   for (const auto& component : c.components) {
     if (component.evaluated) {
       std::snprintf(line, sizeof line, "  %-17s %-9s %14.4f %9.5f\n", component.name.c_str(), component.kind.c_str(),
-                    component.min_distance_m, component.t_s);
+                    length(component.min_distance_m), component.t_s);
     } else {
       std::snprintf(line, sizeof line, "  %-17s %-9s %14s %9s\n", component.name.c_str(), component.kind.c_str(), "-", "-");
     }
@@ -86,16 +91,16 @@ void PrintClearance(const trajectory::ClearanceSummary& c, std::ostream& out) {
 
 }  // namespace
 
-bool WriteHistoryCsv(const trajectory::TimeHistory& history, const std::string& path) {
+bool WriteHistoryCsv(const trajectory::TimeHistory& history, const std::string& path, DisplayUnits units) {
   std::ofstream out(path);
   if (!out) return false;
   out << "t_s";
-  for (const auto& channel : history.channels) out << ',' << channel.name;
+  for (const auto& channel : history.channels) out << ',' << DisplayName(channel.name, channel.unit, units);
   out << '\n';
   out.precision(12);
   for (std::size_t i = 0; i < history.t_s.size(); ++i) {
     out << history.t_s[i];
-    for (const auto& channel : history.channels) out << ',' << channel.values[i];
+    for (const auto& channel : history.channels) out << ',' << ToDisplay(channel.values[i], channel.unit, units).value;
     out << '\n';
   }
   return static_cast<bool>(out);
@@ -132,35 +137,43 @@ nlohmann::json TrajectoryJson(const trajectory::TrajectoryResult& r) {
   return document;
 }
 
-void PrintTrajectorySummary(const trajectory::TrajectoryResult& r, std::ostream& out) {
+void PrintTrajectorySummary(const trajectory::TrajectoryResult& r, DisplayUnits units, std::ostream& out) {
   char line[256];
+  const auto length = [&](double metres) { return ToDisplay(metres, "m", units).value; };
+  const std::string length_unit = ToDisplay(0.0, "m", units).unit;
+  const std::string speed_unit = ToDisplay(0.0, "m/s", units).unit;
   out << "status: " << trajectory::TrajectoryStatusName(r.status) << " (" << r.message << ")\n";
   std::snprintf(line, sizeof line, "t_end %.4f s, %d accepted steps, %d load evaluations\n", r.t_end_s, r.accepted_steps,
                 r.derivative_evaluations);
   out << line;
   if (r.end_of_stroke.reached) {
-    std::snprintf(line, sizeof line, "end of stroke: t %.5f s, w %.4f m/s, q %.3f deg/s\n", r.end_of_stroke.t_s,
-                  r.end_of_stroke.w_mps, units::RadiansToDegrees(r.end_of_stroke.q_radps));
+    std::snprintf(line, sizeof line, "end of stroke: t %.5f s, w %.4f %s, q %.3f deg/s\n", r.end_of_stroke.t_s,
+                  ToDisplay(r.end_of_stroke.w_mps, "m/s", units).value, speed_unit.c_str(),
+                  units::RadiansToDegrees(r.end_of_stroke.q_radps));
     out << line;
   }
   const auto last = [&](const char* name) {
     const auto* channel = r.history.Find(name);
     return channel && !channel->values.empty() ? channel->values.back() : 0.0;
   };
-  out << "      t_s   dxi_m  deta_m dzeta_m  dpsi_deg dtheta_deg dphi_deg\n";
+  char header[128];
+  std::snprintf(header, sizeof header, "      t_s %7s %7s %7s  dpsi_deg dtheta_deg dphi_deg\n",
+                DisplayName("dxi_m", "m", units).c_str(), DisplayName("deta_m", "m", units).c_str(),
+                DisplayName("dzeta_m", "m", units).c_str());
+  out << header;
   const std::size_t n = r.history.t_s.size();
   const std::size_t stride = n > 10 ? n / 10 : 1;
   for (std::size_t i = 0; i < n; i += stride) {
     const auto at = [&](const char* name) { return r.history.Find(name)->values[i]; };
-    std::snprintf(line, sizeof line, "%9.4f %7.3f %7.3f %7.3f %9.3f %10.3f %8.3f\n", r.history.t_s[i], at("dxi_m"),
-                  at("deta_m"), at("dzeta_m"), at("dpsi_deg"), at("dtheta_deg"), at("dphi_deg"));
+    std::snprintf(line, sizeof line, "%9.4f %7.3f %7.3f %7.3f %9.3f %10.3f %8.3f\n", r.history.t_s[i], length(at("dxi_m")),
+                  length(at("deta_m")), length(at("dzeta_m")), at("dpsi_deg"), at("dtheta_deg"), at("dphi_deg"));
     out << line;
   }
-  std::snprintf(line, sizeof line, "final: dzeta %.3f m, dtheta %.3f deg, dpsi %.3f deg; max |dtheta| %.3f deg, max |q| %.2f deg/s\n",
-                last("dzeta_m"), last("dtheta_deg"), last("dpsi_deg"), units::RadiansToDegrees(r.maxima.max_abs_dtheta_rad),
+  std::snprintf(line, sizeof line, "final: dzeta %.3f %s, dtheta %.3f deg, dpsi %.3f deg; max |dtheta| %.3f deg, max |q| %.2f deg/s\n",
+                length(last("dzeta_m")), length_unit.c_str(), last("dtheta_deg"), last("dpsi_deg"), units::RadiansToDegrees(r.maxima.max_abs_dtheta_rad),
                 units::RadiansToDegrees(r.maxima.max_abs_q_radps));
   out << line;
-  PrintClearance(r.clearance, out);
+  PrintClearance(r.clearance, units, out);
   PrintVerdict(r, out);
 }
 

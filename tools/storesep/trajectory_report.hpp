@@ -8,16 +8,19 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/trajectory/trajectory_result.hpp"
+#include "tools/storesep/display_units.hpp"
 
 namespace storesep::cli {
 
-/// Header `t_s,<channel>,...`, one row per output time, 12 significant digits.
-bool WriteHistoryCsv(const trajectory::TimeHistory& history, const std::string& path);
+/// Header `t_s,<channel>,...`, one row per output time, 12 significant digits. In US units the
+/// dimensional channels are converted and renamed (dzeta_m -> dzeta_ft; display_units.hpp).
+bool WriteHistoryCsv(const trajectory::TimeHistory& history, const std::string& path,
+                     DisplayUnits units = DisplayUnits::kSI);
 
 /// Status, metrics, end of stroke, maxima (degrees) and the whole history.
 nlohmann::json TrajectoryJson(const trajectory::TrajectoryResult& result);
 
-/// Status, effort, end of stroke, ten rows of the motion and the final state.
-void PrintTrajectorySummary(const trajectory::TrajectoryResult& result, std::ostream& out);
+/// Status, effort, end of stroke, ten rows of the motion, the final state, clearance and verdict.
+void PrintTrajectorySummary(const trajectory::TrajectoryResult& result, DisplayUnits units, std::ostream& out);
 
 }  // namespace storesep::cli
