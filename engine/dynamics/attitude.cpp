@@ -41,6 +41,39 @@ YawPitchRoll YawPitchRollFromRotation(const Mat3& R_AB) {
   return angles;
 }
 
+namespace {
+
+// `angle` shifted by whole turns to lie within π of `reference`.
+double NearestTurn(double angle, double reference) {
+  const double turn = 2.0 * std::numbers::pi;
+  return angle + turn * std::round((reference - angle) / turn);
+}
+
+YawPitchRoll NearestTurns(const YawPitchRoll& a, const YawPitchRoll& reference) {
+  return {NearestTurn(a.yaw, reference.yaw), NearestTurn(a.pitch, reference.pitch), NearestTurn(a.roll, reference.roll)};
+}
+
+double SquaredDistance(const YawPitchRoll& a, const YawPitchRoll& b) {
+  const double dy = a.yaw - b.yaw, dp = a.pitch - b.pitch, dr = a.roll - b.roll;
+  return dy * dy + dp * dp + dr * dr;
+}
+
+}  // namespace
+
+YawPitchRoll ContinuousYawPitchRoll(const Mat3& R_AB, const YawPitchRoll& previous) {
+  YawPitchRoll principal = YawPitchRollFromRotation(R_AB);
+  if (principal.roll == 0.0 && std::abs(principal.pitch) == std::numbers::pi / 2.0) {
+    // Gimbal lock: only ψ − φ (θ = π/2) or ψ + φ (θ = −π/2) is defined; keep φ.
+    principal.roll = previous.roll;
+    principal.yaw += std::copysign(1.0, principal.pitch) * previous.roll;
+  }
+  const double pi = std::numbers::pi;
+  const YawPitchRoll alternative{principal.yaw + pi, pi - principal.pitch, principal.roll + pi};
+  const YawPitchRoll a = NearestTurns(principal, previous);
+  const YawPitchRoll b = NearestTurns(alternative, previous);
+  return SquaredDistance(b, previous) < SquaredDistance(a, previous) ? b : a;
+}
+
 Vec3 CalcYawPitchRollRates(const YawPitchRoll& angles, const Vec3& w_AB_B) {
   const double cph = std::cos(angles.roll), sph = std::sin(angles.roll);
   const double cth = std::cos(angles.pitch);

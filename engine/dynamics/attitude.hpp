@@ -30,6 +30,15 @@ Eigen::Quaterniond QuaternionFromYawPitchRoll(const YawPitchRoll& angles);
 /// ψ ∓ φ is defined; roll is then returned as 0 and yaw carries the whole rotation.
 YawPitchRoll YawPitchRollFromRotation(const Mat3& R_AB);
 
+/// The Euler triplet of R_AB nearest `previous` (a triplet of this kind, unwrapped), for
+/// histories sampled in time. An attitude has two triplets, (ψ, θ, φ) and (ψ + π, π − θ, φ + π);
+/// of both, each angle shifted by whole turns to lie within π of `previous`, the one with the
+/// smaller sum of squared differences is returned. Sample by sample this gives continuous angles:
+/// in a pitch-over θ runs on past ±π/2 while ψ and φ stay put, and a roll through π continues to
+/// 1.1π instead of jumping to −0.9π. At θ = ±π/2 exactly, φ keeps its previous value. The
+/// samples must be close enough that no angle moves by π/2 or more between them.
+YawPitchRoll ContinuousYawPitchRoll(const Mat3& R_AB, const YawPitchRoll& previous);
+
 /// Euler-angle rates from body rates, report eq II-1 (derived independently: w_AB_B = φ̇ x̂ +
 /// Rx(φ)' θ̇ ŷ + (Ry(θ) Rx(φ))' ψ̇ ẑ, inverted). Returns (ψ̇, θ̇, φ̇), rad/s. Singular at θ = ±π/2.
 /// @param w_AB_B  (p, q, r), B axes, rad/s

@@ -20,6 +20,7 @@ struct OutputSample {
   double dpsi_rad = 0.0;        ///< attitude change from carriage (report fig 9): yaw, nose right
   double dtheta_rad = 0.0;      ///< pitch, nose up
   double dphi_rad = 0.0;        ///< roll, right wing down
+  double axis_angle_rad = 0.0;  ///< angle between the store axis and its carriage axis (branch-free)
   Vec3 v_cg_A = Vec3::Zero();   ///< CG velocity relative to the aircraft, m/s
   Vec3 w_AB_B = Vec3::Zero();   ///< body rates p, q, r, rad/s
   const AerodynamicLoads* loads = nullptr;  ///< the loads at this sample (never null when recorded)

@@ -2,37 +2,34 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "engine/common/units.hpp"
 #include "engine/dynamics/attitude.hpp"
 #include "engine/trajectory/history_channels.hpp"
 
 namespace storesep::trajectory {
-namespace {
-
-/// Angle difference wrapped to (-pi, pi], so a roll through 180 deg stays continuous in change.
-double AngleChange(double angle, double reference) { return std::remainder(angle - reference, 2.0 * std::numbers::pi); }
-
-}  // namespace
-
 HistoryRecorder::HistoryRecorder(const StoreCase& store_case) : case_(store_case) {
   const Mat3 R = store_case.carriage_state.q_AB.toRotationMatrix();
   p_A_cg_carriage_ = store_case.carriage_state.p_AO_A + R * store_case.mass.p_OC_B();
-  const auto angles = dynamics::YawPitchRollFromRotation(R);
-  carriage_angles_ = Vec3(angles.yaw, angles.pitch, angles.roll);
+  carriage_angles_ = dynamics::YawPitchRollFromRotation(R);
+  x_A_carriage_ = R.col(0);
+  previous_angles_ = carriage_angles_;
   for (const auto& channel : HistoryChannelDefinitions()) history_.channels.push_back({channel.name, channel.unit, {}});
 }
 
 void HistoryRecorder::Record(double t_s, const dynamics::RigidBodyState& state, const AerodynamicLoads& loads,
                              const clearance::ClearanceSample& clearance) {
   const Mat3 R = state.q_AB.toRotationMatrix();
-  const auto angles = dynamics::YawPitchRollFromRotation(R);
+  // Branch-continuous angles (frames.md, "Attitude histories"): a pitch-over reads as θ past 90°,
+  // not as a 180° jump of ψ and φ that the yaw and roll criteria would take for an excursion.
+  const dynamics::YawPitchRoll angles = dynamics::ContinuousYawPitchRoll(R, previous_angles_);
+  previous_angles_ = angles;
   const OutputSample sample{
       .dp_cg_A = state.p_AO_A + R * case_.mass.p_OC_B() - p_A_cg_carriage_,
-      .dpsi_rad = AngleChange(angles.yaw, carriage_angles_.x()),
-      .dtheta_rad = AngleChange(angles.pitch, carriage_angles_.y()),
-      .dphi_rad = AngleChange(angles.roll, carriage_angles_.z()),
+      .dpsi_rad = angles.yaw - carriage_angles_.yaw,
+      .dtheta_rad = angles.pitch - carriage_angles_.pitch,
+      .dphi_rad = angles.roll - carriage_angles_.roll,
+      .axis_angle_rad = std::atan2(R.col(0).cross(x_A_carriage_).norm(), R.col(0).dot(x_A_carriage_)),
       .v_cg_A = state.v_AO_A + R * state.w_AB_B.cross(case_.mass.p_OC_B()),
       .w_AB_B = state.w_AB_B,
       .loads = &loads,

@@ -5,6 +5,7 @@
 #include <cstddef>
 
 #include "engine/clearance/clearance_tracker.hpp"
+#include "engine/dynamics/attitude.hpp"
 #include "engine/dynamics/rigid_body.hpp"
 #include "engine/trajectory/store_aerodynamics.hpp"
 #include "engine/trajectory/store_case.hpp"
@@ -26,7 +27,9 @@ class HistoryRecorder {
 
   const StoreCase& case_;
   Vec3 p_A_cg_carriage_;
-  Vec3 carriage_angles_;  // yaw, pitch, roll
+  dynamics::YawPitchRoll carriage_angles_;
+  dynamics::YawPitchRoll previous_angles_;  // of the last sample, branch-continuous
+  Vec3 x_A_carriage_;                       // the store axis at carriage
   TimeHistory history_;
   TrajectoryMaxima maxima_;
 };

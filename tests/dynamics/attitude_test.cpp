@@ -108,3 +108,98 @@ TEST(YawPitchRollRates, ReproduceTheBodyRatesThroughTheRotationMatrix) {
 
 }  // namespace
 }  // namespace storesep::dynamics
+
+// Branch-continuous attitude histories (frames.md, "Attitude histories").
+namespace storesep::dynamics {
+namespace {
+
+// Attitudes of a body turning at constant body rates w_B from `start`, every `dt` seconds: the
+// exact rotation (the quaternion of the constant rotation vector), not an integration.
+std::vector<Mat3> Tumble(const Mat3& start, const Vec3& w_B, double dt, int samples) {
+  std::vector<Mat3> attitudes;
+  for (int k = 0; k < samples; ++k) {
+    const Vec3 turn = w_B * (k * dt);
+    const Eigen::Quaterniond q_BkB0(Eigen::AngleAxisd(turn.norm(), turn.norm() > 0 ? turn.normalized() : Vec3::UnitX()));
+    attitudes.push_back(start * q_BkB0.toRotationMatrix());
+  }
+  return attitudes;
+}
+
+std::vector<YawPitchRoll> ContinuousHistory(const std::vector<Mat3>& attitudes) {
+  std::vector<YawPitchRoll> angles{YawPitchRollFromRotation(attitudes.front())};
+  for (std::size_t k = 1; k < attitudes.size(); ++k) angles.push_back(ContinuousYawPitchRoll(attitudes[k], angles.back()));
+  return angles;
+}
+
+TEST(ContinuousYawPitchRoll, APitchOverRunsPastNinetyAndOneEightyDegreesWithYawAndRollStill) {
+  // 1 rad/s nose up for 4 s, sampled every 0.01 s: θ = t up to 229 degrees.
+  const auto history = ContinuousHistory(Tumble(Mat3::Identity(), Vec3(0.0, 1.0, 0.0), 0.01, 401));
+  for (std::size_t k = 0; k < history.size(); ++k) {
+    const double t = 0.01 * static_cast<double>(k);
+    ASSERT_NEAR(history[k].pitch, t, 1e-12) << "t = " << t;
+    ASSERT_NEAR(history[k].yaw, 0.0, 1e-12) << "t = " << t;
+    ASSERT_NEAR(history[k].roll, 0.0, 1e-12) << "t = " << t;
+  }
+  // The principal triplet jumps there: what the histories showed before.
+  EXPECT_NEAR(std::abs(YawPitchRollFromRotation(Tumble(Mat3::Identity(), Vec3(0.0, 1.0, 0.0), 2.0, 2)[1]).yaw), kPi, 1e-12);
+}
+
+TEST(ContinuousYawPitchRoll, ARollThroughOneEightyDegreesContinues) {
+  const auto history = ContinuousHistory(Tumble(Mat3::Identity(), Vec3(2.0, 0.0, 0.0), 0.01, 300));
+  EXPECT_NEAR(history.back().roll, 2.0 * 2.99, 1e-12);  // 343 degrees, not -17
+  EXPECT_NEAR(history.back().pitch, 0.0, 1e-12);
+}
+
+TEST(ContinuousYawPitchRoll, ACombinedTumbleMatchesTheQuaternionAndStaysContinuous) {
+  const Mat3 start = RotationFromYawPitchRoll({0.2, -0.1, 0.05});
+  const double dt = 0.005;
+  const auto attitudes = Tumble(start, Vec3(0.4, 2.0, 1.2), dt, 1200);  // several turns of pitch and yaw
+  const auto history = ContinuousHistory(attitudes);
+  const double max_rate = Vec3(0.4, 2.0, 1.2).norm();
+  double max_pitch = 0.0;
+  for (std::size_t k = 0; k < history.size(); ++k) {
+    ASSERT_LT((RotationFromYawPitchRoll(history[k]) - attitudes[k]).norm(), 1e-12) << k;
+    max_pitch = std::max(max_pitch, std::abs(history[k].pitch));
+    if (k == 0) continue;
+    // Away from gimbal lock the Euler rates are bounded by the body rate over cos θ; a jump of
+    // whole turns or a branch switch would be far larger than any step here.
+    const double cos_pitch = std::max(std::cos(history[k].pitch), 0.05);
+    const double bound = 1.5 * max_rate * dt / cos_pitch;
+    ASSERT_LT(std::abs(history[k].yaw - history[k - 1].yaw), bound) << k;
+    ASSERT_LT(std::abs(history[k].pitch - history[k - 1].pitch), bound) << k;
+    ASSERT_LT(std::abs(history[k].roll - history[k - 1].roll), bound) << k;
+  }
+  EXPECT_GT(max_pitch, 1.0);
+}
+
+TEST(ContinuousYawPitchRoll, APitchYawTumbleThroughTheVerticalGivesBackItsOwnAngles) {
+  // An attitude history made of quaternions from known continuous angles, θ from 0 to 2.5π: the
+  // continuous triplet is exactly those angles (the principal triplet would flip ψ and φ by π
+  // each time θ passes ±π/2).
+  YawPitchRoll previous;
+  for (int k = 0; k <= 500; ++k) {
+    const double t = 0.01 * k;
+    const YawPitchRoll generating{0.7 * t, 1.5 * t + 0.001, 0.3 * t};
+    const Eigen::Quaterniond q_AB = Eigen::AngleAxisd(generating.yaw, Vec3::UnitZ()) *
+                                    Eigen::AngleAxisd(generating.pitch, Vec3::UnitY()) *
+                                    Eigen::AngleAxisd(generating.roll, Vec3::UnitX());
+    const YawPitchRoll angles =
+        k == 0 ? YawPitchRollFromRotation(q_AB.toRotationMatrix()) : ContinuousYawPitchRoll(q_AB.toRotationMatrix(), previous);
+    ASSERT_NEAR(angles.yaw, generating.yaw, 1e-9) << "t = " << t;
+    ASSERT_NEAR(angles.pitch, generating.pitch, 1e-9) << "t = " << t;
+    ASSERT_NEAR(angles.roll, generating.roll, 1e-9) << "t = " << t;
+    previous = angles;
+  }
+}
+
+TEST(ContinuousYawPitchRoll, AtGimbalLockRollKeepsItsPreviousValue) {
+  const YawPitchRoll previous{0.3, 1.5, 0.2};
+  const Mat3 locked = RotationFromYawPitchRoll({0.35, kPi / 2.0, 0.25});
+  const YawPitchRoll angles = ContinuousYawPitchRoll(locked, previous);
+  EXPECT_LT((RotationFromYawPitchRoll(angles) - locked).norm(), 1e-12);
+  EXPECT_NEAR(angles.roll, 0.2, 1e-12);
+  EXPECT_NEAR(angles.yaw, 0.3, 1e-12);  // ψ − φ = 0.1 is what the rotation fixes
+}
+
+}  // namespace
+}  // namespace storesep::dynamics
