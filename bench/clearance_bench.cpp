@@ -8,6 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "engine/assembly/store_case_assembly.hpp"
 #include "engine/clearance/clearance_tracker.hpp"
 #include "engine/config/config_reader.hpp"
 #include "engine/trajectory/store_case.hpp"
@@ -24,7 +25,7 @@ const config::Configuration& FinnedStore() {
 }
 
 const trajectory::StoreCase& FinnedCase() {
-  static const trajectory::StoreCase store_case = trajectory::MakeStoreCase(FinnedStore());
+  static const trajectory::StoreCase store_case = assembly::MakeStoreCase(FinnedStore());
   return store_case;
 }
 
@@ -41,7 +42,7 @@ clearance::StorePose DropPose(double t) {
 }
 
 void BM_ClearanceModelBuild(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(trajectory::MakeClearanceModel(FinnedStore())->Components().size());
+  for (auto _ : state) benchmark::DoNotOptimize(assembly::MakeClearanceModel(FinnedStore())->Components().size());
 }
 BENCHMARK(BM_ClearanceModelBuild)->Unit(benchmark::kMillisecond);
 

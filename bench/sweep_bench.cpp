@@ -11,6 +11,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "engine/assembly/store_case_assembly.hpp"
 #include "engine/config/config_reader.hpp"
 #include "engine/trajectory/simulate.hpp"
 #include "sweep/executor.hpp"
@@ -89,7 +90,7 @@ void BM_FinnedMonteCarlo(benchmark::State& state) {
   const RunFunctionFactory make_run = [] {
     auto workspace = std::make_shared<trajectory::TrajectoryWorkspace>();
     return RunFunction([workspace](const config::Configuration& c, const flow::AirframeFlow& f) {
-      return trajectory::SimulateTrajectory(f, trajectory::MakeStoreCase(c), *workspace);
+      return trajectory::SimulateTrajectory(f, assembly::MakeStoreCase(c), *workspace);
     });
   };
   ExecuteOnOneFlow(state, plan, make_run, threads);

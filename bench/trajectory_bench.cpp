@@ -8,6 +8,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "engine/assembly/airframe_flow_options.hpp"
+#include "engine/assembly/store_case_assembly.hpp"
 #include "engine/config/config_reader.hpp"
 #include "engine/trajectory/simulate.hpp"
 
@@ -22,7 +24,7 @@ const config::Configuration& FinnedStore() {
 }
 
 flow::AirframeFlowOptions Options(const config::Configuration& config, const benchmark::State& state) {
-  flow::AirframeFlowOptions options = trajectory::AirframeFlowOptionsFor(config);
+  flow::AirframeFlowOptions options = assembly::AirframeFlowOptionsFor(config);
   if (state.range(0) == 0) options.thickness_field.far_field_relative_tolerance = 0.0;
   return options;
 }
@@ -30,7 +32,7 @@ flow::AirframeFlowOptions Options(const config::Configuration& config, const ben
 void BM_FinnedStoreTrajectory(benchmark::State& state) {
   const auto& config = FinnedStore();
   const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, Options(config, state));
-  const trajectory::StoreCase store_case = trajectory::MakeStoreCase(config);
+  const trajectory::StoreCase store_case = assembly::MakeStoreCase(config);
   trajectory::TrajectoryWorkspace workspace;
   int evaluations = 0;
   for (auto _ : state) {
@@ -47,7 +49,7 @@ BENCHMARK(BM_FinnedStoreTrajectory)->ArgName("far_field")->Arg(0)->Arg(1)->Unit(
 void BM_FinnedStoreLoadEvaluation(benchmark::State& state) {
   const auto& config = FinnedStore();
   const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, Options(config, state));
-  const trajectory::StoreCase store_case = trajectory::MakeStoreCase(config);
+  const trajectory::StoreCase store_case = assembly::MakeStoreCase(config);
   const trajectory::StoreAerodynamics aerodynamics(store_case);
   trajectory::AerodynamicsWorkspace workspace;
   for (auto _ : state) {

@@ -27,7 +27,7 @@ add_library(storesep_sweep
 add_library(storesep::sweep ALIAS storesep_sweep)
 target_include_directories(storesep_sweep SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(storesep_sweep
-  PUBLIC storesep::config storesep::flow storesep::trajectory Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb ${HDF5_C_LIBRARIES}
+  PUBLIC storesep::assembly storesep::config storesep::flow storesep::trajectory Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb ${HDF5_C_LIBRARIES}
          ${HDF5_HL_LIBRARIES}
   PRIVATE storesep::random123 Boost::headers storesep::compile_options)
 target_compile_definitions(storesep_sweep PUBLIC ${HDF5_DEFINITIONS})

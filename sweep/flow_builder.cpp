@@ -1,13 +1,13 @@
 #include "sweep/flow_builder.hpp"
 
-#include "engine/trajectory/store_case.hpp"
+#include "engine/assembly/airframe_flow_options.hpp"
 
 namespace storesep::sweep {
 
 std::shared_ptr<const flow::AirframeFlow> BuildAirframeFlow(const config::Configuration& configuration,
                                                             std::shared_ptr<const flow::WingPylonSolution> shared_wing) {
   return std::make_shared<const flow::AirframeFlow>(flow::AirframeFlow::Build(
-      configuration.airframe, trajectory::AirframeFlowOptionsFor(configuration), std::move(shared_wing)));
+      configuration.airframe, assembly::AirframeFlowOptionsFor(configuration), std::move(shared_wing)));
 }
 
 WingSolutionCache::Entry& WingSolutionCache::EntryFor(std::uint64_t key) {

@@ -24,7 +24,7 @@ namespace storesep::sweep {
 using FlowBuilder = std::function<std::shared_ptr<const flow::AirframeFlow>(
     const config::Configuration&, std::shared_ptr<const flow::WingPylonSolution> shared_wing)>;
 
-/// flow::AirframeFlow::Build with trajectory::AirframeFlowOptionsFor(configuration).
+/// flow::AirframeFlow::Build with assembly::AirframeFlowOptionsFor(configuration).
 std::shared_ptr<const flow::AirframeFlow> BuildAirframeFlow(const config::Configuration& configuration,
                                                             std::shared_ptr<const flow::WingPylonSolution> shared_wing = nullptr);
 

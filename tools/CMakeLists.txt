@@ -14,7 +14,7 @@ add_library(storesep_cli
 )
 add_library(storesep::cli ALIAS storesep_cli)
 target_link_libraries(storesep_cli PUBLIC storesep::sweep)
-target_link_libraries(storesep_cli PUBLIC storesep::config storesep::flow storesep::trajectory PRIVATE storesep::compile_options)
+target_link_libraries(storesep_cli PUBLIC storesep::assembly storesep::config storesep::flow storesep::trajectory PRIVATE storesep::compile_options)
 
 add_executable(storesep storesep/main.cpp)
 target_link_libraries(storesep PRIVATE storesep::cli CLI11::CLI11 storesep::compile_options)

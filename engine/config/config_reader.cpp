@@ -289,8 +289,8 @@ ReleaseDescription ReadRelease(ObjectReader in) {
   return release;
 }
 
-TrajectoryOptions ReadTrajectory(std::optional<ObjectReader> in) {
-  TrajectoryOptions options;
+TrajectorySettings ReadTrajectory(std::optional<ObjectReader> in) {
+  TrajectorySettings options;
   if (!in) return options;
   options.mode = in->ChoiceOr("mode", options.mode, {{"free_flight", TrajectoryMode::kFreeFlight}, {"captive", TrajectoryMode::kCaptive}});
   options.damping = in->BoolOr("damping", options.damping);

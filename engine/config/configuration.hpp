@@ -44,10 +44,12 @@ struct ReleaseDescription {
   std::vector<EjectorFoot> ejectors;
 };
 
+/// The `/trajectory` object's "mode": "free_flight" or "captive".
 enum class TrajectoryMode { kFreeFlight, kCaptive };
 
-/// Trajectory options of report 6.2 and integration settings.
-struct TrajectoryOptions {
+/// The `/trajectory` object: options of report 6.2 and integration settings (engine/assembly
+/// turns them into trajectory::TrajectoryOptions and trajectory::IntegrationOptions).
+struct TrajectorySettings {
   TrajectoryMode mode = TrajectoryMode::kFreeFlight;
   bool damping = true;
   bool rolling_moment = true;
@@ -65,7 +67,7 @@ struct Configuration {
   FlightCondition flight;
   geometry::AirframeDescription airframe;
   std::optional<ReleaseDescription> release;
-  TrajectoryOptions trajectory;
+  TrajectorySettings trajectory;
   clearance::ClearanceOptions clearance;  ///< `/clearance`: contact margin, stroke exclusion, criteria
 };
 

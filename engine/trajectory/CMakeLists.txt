@@ -1,5 +1,7 @@
-# Trajectory: store case set-up, aerodynamic loads on the moving store, integration of the
-# equations of motion with events, time histories.
+# Trajectory: the store case (plain physics data), aerodynamic loads on the moving store,
+# integration of the equations of motion with events, time histories. It takes its own option
+# structs (trajectory_options.hpp) and never sees the configuration: engine/assembly builds a
+# StoreCase from one.
 add_library(storesep_trajectory
   history_recorder.cpp
   simulate.cpp
@@ -10,5 +12,5 @@ add_library(storesep_trajectory
 )
 add_library(storesep::trajectory ALIAS storesep_trajectory)
 target_link_libraries(storesep_trajectory
-  PUBLIC storesep::clearance storesep::loads storesep::dynamics storesep::flow storesep::config
+  PUBLIC storesep::clearance storesep::loads storesep::dynamics storesep::flow
   PRIVATE storesep::compile_options)

@@ -78,7 +78,7 @@ TrajectoryResult SimulateTrajectory(const flow::AirframeFlow& airframe, const St
   const StoreAerodynamics aerodynamics(store_case);
   EjectorLoads ejectors(store_case);
   HistoryRecorder recorder(store_case);
-  const auto& options = store_case.options;
+  const IntegrationOptions& options = store_case.integration;
   const double end_time = options.end_time_s;
   int evaluations = 0;
 

@@ -30,7 +30,7 @@ AerodynamicLoads StoreAerodynamics::Evaluate(const flow::AirframeFlow& airframe,
   kinematics.w_AB_B = state.w_AB_B;
   const Mat3 R_AB = state.q_AB.toRotationMatrix();
   const Vec3 free_flight_air_A = flight.AirVelocity_A() - state.v_AO_A;  // eq 33
-  if (case_.options.mode == config::TrajectoryMode::kCaptive) {
+  if (case_.options.mode == TrajectoryMode::kCaptive) {
     kinematics.v_air_O_A = flight.AirVelocity_A();
     const Eigen::Quaterniond offset = Eigen::Quaterniond::FromTwoVectors(free_flight_air_A, kinematics.v_air_O_A);
     kinematics.R_AB = offset.toRotationMatrix() * R_AB;

@@ -1,7 +1,8 @@
 #pragma once
 // One released store ready to fly: flight condition, mass properties (body frame B), loads model
-// inputs (store loads frame S), ejectors and the initial state in the aircraft frame A. Built
-// from a configuration once per run; immutable afterwards.
+// inputs (store loads frame S), ejectors and the initial state in the aircraft frame A. Plain
+// physics data: engine/assembly/store_case_assembly.hpp builds it from a configuration once per
+// run; immutable afterwards.
 
 #include <memory>
 #include <optional>
@@ -10,7 +11,6 @@
 
 #include "engine/clearance/airframe_clearance_model.hpp"
 #include "engine/common/vector_types.hpp"
-#include "engine/config/configuration.hpp"
 #include "engine/dynamics/rigid_body.hpp"
 #include "engine/flow/airframe_flow.hpp"
 #include "engine/geometry/body_profile.hpp"
@@ -18,11 +18,12 @@
 #include "engine/loads/empennage_loads.hpp"
 #include "engine/loads/load_coefficients.hpp"
 #include "engine/loads/source_doublet_selection.hpp"
+#include "engine/trajectory/trajectory_options.hpp"
 
 namespace storesep::trajectory {
 
 /// Aircraft flight condition resolved against the 1976 standard atmosphere (report 6.1: the
-/// density stays at its release-altitude value).
+/// density stays at its release-altitude value); engine/assembly/flight_resolution.hpp resolves it.
 struct FlightState {
   double mach = 0.0;
   double speed_mps = 0.0;    ///< V∞
@@ -34,8 +35,6 @@ struct FlightState {
   Vec3 AirVelocity_A() const;
 };
 
-FlightState ResolveFlight(const config::FlightCondition& flight);
-
 /// One ejector foot acting on the store, positions in B.
 struct EjectorFootModel {
   Vec3 p_O_foot_B = Vec3::Zero();  ///< foot point from the moment center
@@ -46,6 +45,7 @@ struct EjectorFootModel {
   double ForceAt(double travel_m) const;
 };
 
+/// Everything SimulateTrajectory needs about one release besides the AirframeFlow.
 struct StoreCase {
   std::string store_name;
   FlightState flight;
@@ -63,25 +63,12 @@ struct StoreCase {
   Vec3 ejector_direction_A = Vec3::UnitZ();
   dynamics::RigidBodyState carriage_state;  ///< at carriage, at rest
   dynamics::RigidBodyState initial_state;   ///< released: dropped, ejected, pitching
-  config::TrajectoryOptions options;
+  TrajectoryOptions options;       ///< report 6.2 modelling options
+  IntegrationOptions integration;  ///< integrator tolerances, end time and output grid
   /// What the store can hit (immutable, shareable between runs of one configuration); null: no
   /// clearance evaluation.
   std::shared_ptr<const clearance::AirframeClearanceModel> clearance_model;
-  clearance::ClearanceOptions clearance;
+  clearance::ClearanceOptions clearance;  ///< contact margin, stroke exclusion, criteria
 };
-
-/// Builds the case of the configuration's released store. Throws std::invalid_argument with a
-/// sentence naming the problem if the configuration has no release or the store cannot fly
-/// (e.g. a mass property the dynamics rejects).
-/// The clearance model is built from the configuration's airframe; pass one already built for this
-/// configuration (e.g. shared by the runs of a sweep) to reuse it.
-StoreCase MakeStoreCase(const config::Configuration& config,
-                        std::shared_ptr<const clearance::AirframeClearanceModel> clearance_model = nullptr);
-
-/// The clearance model of a configuration's released store.
-std::shared_ptr<const clearance::AirframeClearanceModel> MakeClearanceModel(const config::Configuration& config);
-
-/// The AirframeFlow a configuration's release needs (its cache key, with the airframe).
-flow::AirframeFlowOptions AirframeFlowOptionsFor(const config::Configuration& config);
 
 }  // namespace storesep::trajectory

@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "engine/assembly/airframe_flow_options.hpp"
+#include "engine/assembly/store_case_assembly.hpp"
 #include "engine/common/units.hpp"
 #include "engine/config/config_reader.hpp"
 #include "engine/config/json_file.hpp"
@@ -17,6 +19,8 @@
 namespace storesep::trajectory {
 namespace {
 
+using assembly::AirframeFlowOptionsFor;
+using assembly::MakeStoreCase;
 using nlohmann::json;
 const std::filesystem::path kSource(STORESEP_SOURCE_DIR);
 

@@ -8,11 +8,16 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/assembly/airframe_flow_options.hpp"
+#include "engine/assembly/store_case_assembly.hpp"
 #include "engine/config/config_reader.hpp"
 #include "engine/dynamics/attitude.hpp"
 
 namespace storesep::trajectory {
 namespace {
+
+using assembly::AirframeFlowOptionsFor;
+using assembly::MakeStoreCase;
 
 const std::filesystem::path kConfigs = std::filesystem::path(STORESEP_SOURCE_DIR) / "configs";
 

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/assembly/store_case_assembly.hpp"
 #include "engine/trajectory/simulate.hpp"
 #include "sweep/flow_builder.hpp"
 #include "sweep/run_outcome.hpp"
@@ -25,7 +26,7 @@ trajectory::TrajectoryResult Recompute(const sweep::MaterializedRun& run) {
   try {
     const auto flow = sweep::BuildAirframeFlow(*run.configuration);
     trajectory::TrajectoryWorkspace workspace;
-    return trajectory::SimulateTrajectory(*flow, trajectory::MakeStoreCase(*run.configuration), workspace);
+    return trajectory::SimulateTrajectory(*flow, assembly::MakeStoreCase(*run.configuration), workspace);
   } catch (const std::exception& error) {
     return sweep::FailedResult(trajectory::TrajectoryStatus::kInternalError, error.what());
   }

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/assembly/airframe_flow_options.hpp"
+#include "engine/assembly/store_case_assembly.hpp"
 #include "engine/common/units.hpp"
 #include "engine/config/config_reader.hpp"
 #include "tools/storesep/exit_codes.hpp"
@@ -29,11 +31,11 @@ int RunTrajectory(const RunRequest& request, std::ostream& out, std::ostream& er
     err << "-o " << request.output_file << ": must end in .h5 or .csv\n";
     return kExitInvalidInput;
   }
-  const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, trajectory::AirframeFlowOptionsFor(config));
+  const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, assembly::AirframeFlowOptionsFor(config));
   for (const auto& fit : airframe.BodyFits()) {
     if (!fit.report.acceptable) err << "warning: source fit of " << fit.body << ": " << fit.report.warning << '\n';
   }
-  const trajectory::StoreCase store_case = trajectory::MakeStoreCase(config);
+  const trajectory::StoreCase store_case = assembly::MakeStoreCase(config);
   trajectory::TrajectoryWorkspace workspace;
   const trajectory::TrajectoryResult result = trajectory::SimulateTrajectory(airframe, store_case, workspace);
 

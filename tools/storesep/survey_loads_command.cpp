@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/assembly/airframe_flow_options.hpp"
+#include "engine/assembly/store_case_assembly.hpp"
 #include "engine/common/units.hpp"
 #include "engine/config/config_reader.hpp"
 #include "tools/storesep/exit_codes.hpp"
@@ -82,8 +84,8 @@ int RunSurveyLoads(const SurveyLoadsRequest& request, std::ostream& out, std::os
   nlohmann::json cases = nlohmann::json::array();
   for (double alpha_deg : alphas_deg) {
     config.flight.alpha_rad = units::DegreesToRadians(alpha_deg);
-    const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, trajectory::AirframeFlowOptionsFor(config));
-    const trajectory::StoreCase store_case = trajectory::MakeStoreCase(config);
+    const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, assembly::AirframeFlowOptionsFor(config));
+    const trajectory::StoreCase store_case = assembly::MakeStoreCase(config);
     const trajectory::StoreAerodynamics aerodynamics(store_case);
     trajectory::AerodynamicsWorkspace workspace;
     const double diameter = store_case.reference.length_m;

@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "engine/assembly/store_case_assembly.hpp"
 #include "engine/trajectory/simulate.hpp"
 #include "sweep/study_runner.hpp"
 
@@ -21,7 +22,7 @@ sweep::RunFunctionFactory CliRunFunction() {
   return [] {
     auto workspace = std::make_shared<trajectory::TrajectoryWorkspace>();
     return sweep::RunFunction([workspace](const config::Configuration& config, const flow::AirframeFlow& flow) {
-      return trajectory::SimulateTrajectory(flow, trajectory::MakeStoreCase(config), *workspace);
+      return trajectory::SimulateTrajectory(flow, assembly::MakeStoreCase(config), *workspace);
     });
   };
 }

@@ -1,0 +1,15 @@
+#pragma once
+// A configuration's flight condition resolved into the trajectory's FlightState (gravity in the
+// aircraft frame A, SI units).
+
+#include "engine/config/configuration.hpp"
+#include "engine/trajectory/store_case.hpp"
+
+namespace storesep::assembly {
+
+/// Speed and density from the 1976 standard atmosphere at the flight's altitude unless the
+/// configuration gives them (report 6.1: the density stays at its release-altitude value);
+/// gravity in A from the angle of attack and flight-path angle (report eq 66).
+trajectory::FlightState ResolveFlight(const config::FlightCondition& flight);
+
+}  // namespace storesep::assembly

@@ -1,0 +1,16 @@
+#pragma once
+// The configuration's option sections converted, member by member, into the option structs the
+// physics layers own (SI units on both sides; no vectors).
+
+#include "engine/config/configuration.hpp"
+#include "engine/trajectory/trajectory_options.hpp"
+
+namespace storesep::assembly {
+
+/// `/trajectory` mode, damping and rolling moment (report 6.2).
+trajectory::TrajectoryOptions TrajectoryOptionsFrom(const config::TrajectorySettings& settings);
+
+/// `/trajectory` end time, output interval and integrator tolerances.
+trajectory::IntegrationOptions IntegrationOptionsFrom(const config::TrajectorySettings& settings);
+
+}  // namespace storesep::assembly
