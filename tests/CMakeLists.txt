@@ -9,6 +9,7 @@ add_subdirectory(loads)
 add_subdirectory(flow_field)
 add_subdirectory(sweep)
 add_subdirectory(trajectory)
+add_subdirectory(assembly)
 add_subdirectory(regression)
 
 add_test(NAME layering_rules COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.cmake)

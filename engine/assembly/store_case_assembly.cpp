@@ -13,7 +13,7 @@ namespace storesep::assembly {
 std::shared_ptr<const clearance::AirframeClearanceModel> MakeClearanceModel(const config::Configuration& config) {
   if (!config.release) throw std::invalid_argument("the configuration has no /release");
   return std::make_shared<const clearance::AirframeClearanceModel>(config.airframe, config.release->store,
-                                                                   config.clearance.model);
+                                                                   ClearanceOptionsFrom(config.clearance).model);
 }
 
 trajectory::StoreCase MakeStoreCase(const config::Configuration& config,
@@ -82,7 +82,7 @@ trajectory::StoreCase MakeStoreCase(const config::Configuration& config,
       .options = TrajectoryOptionsFrom(config.trajectory),
       .integration = IntegrationOptionsFrom(config.trajectory),
       .clearance_model = clearance_model ? std::move(clearance_model) : MakeClearanceModel(config),
-      .clearance = config.clearance,
+      .clearance = ClearanceOptionsFrom(config.clearance),
   };
 }
 

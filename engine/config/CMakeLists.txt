@@ -8,5 +8,5 @@ add_library(storesep_config
 )
 add_library(storesep::config ALIAS storesep_config)
 target_link_libraries(storesep_config
-  PUBLIC storesep::clearance storesep::geometry storesep::common nlohmann_json::nlohmann_json
+  PUBLIC storesep::geometry storesep::common nlohmann_json::nlohmann_json
   PRIVATE storesep::compile_options)

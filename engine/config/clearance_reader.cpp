@@ -8,8 +8,8 @@ using D = Dimension;
 
 }  // namespace
 
-clearance::SeparationCriteria ReadSeparationCriteria(ObjectReader& in) {
-  clearance::SeparationCriteria criteria;
+SeparationCriteriaSettings ReadSeparationCriteria(ObjectReader& in) {
+  SeparationCriteriaSettings criteria;
   criteria.min_miss_distance_m = in.OptionalNumber("min_miss_distance", R::NonNegative(), D::kLength);
   criteria.no_collision = in.BoolOr("no_collision", criteria.no_collision);
   if (auto drop = in.OptionalObject("vertical_displacement")) {
@@ -28,17 +28,17 @@ clearance::SeparationCriteria ReadSeparationCriteria(ObjectReader& in) {
   return criteria;
 }
 
-clearance::ClearanceOptions ReadClearanceOptions(std::optional<ObjectReader> in) {
-  clearance::ClearanceOptions options;
+ClearanceSettings ReadClearanceSettings(std::optional<ObjectReader> in) {
+  ClearanceSettings options;
   if (!in) return options;
   options.contact_margin_m = in->NumberOr("contact_margin", 0.0, R::NonNegative(), D::kLength);
-  options.model.fin_thickness_m = in->NumberOr("fin_thickness", 0.0, R::NonNegative(), D::kLength);
+  options.fin_thickness_m = in->NumberOr("fin_thickness", 0.0, R::NonNegative(), D::kLength);
   if (auto exclusion = in->OptionalObject("stroke_exclusion")) {
-    using Rule = clearance::StrokeExclusion::Rule;
-    options.stroke_exclusion.rule = exclusion->Choice<Rule>(
+    using Rule = StrokeExclusionRule;
+    options.stroke_exclusion = exclusion->Choice<Rule>(
         "rule", {{"end_of_stroke", Rule::kUntilEndOfStroke}, {"travel", Rule::kTravel}, {"none", Rule::kNone}});
-    if (options.stroke_exclusion.rule == Rule::kTravel) {
-      options.stroke_exclusion.travel_m = exclusion->Number("travel", R::Positive(), D::kLength);
+    if (options.stroke_exclusion == Rule::kTravel) {
+      options.stroke_exclusion_travel_m = exclusion->Number("travel", R::Positive(), D::kLength);
     } else if (exclusion->Has("travel")) {
       exclusion->Fail("travel", "is only used with \"rule\": \"travel\"");
       exclusion->Raw("travel");

@@ -349,7 +349,7 @@ Configuration ParseConfiguration(const nlohmann::json& document, Diagnostics& di
   }
   if (auto release = root.OptionalObject("release")) config.release = ReadRelease(std::move(*release));
   config.trajectory = ReadTrajectory(root.OptionalObject("trajectory"));
-  config.clearance = ReadClearanceOptions(root.OptionalObject("clearance"));
+  config.clearance = ReadClearanceSettings(root.OptionalObject("clearance"));
   root.Finish();
 
   // Cross-component rules need the structure to be sound.

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/clearance/clearance_options.hpp"
 #include "engine/common/units.hpp"
+#include "engine/config/clearance_settings.hpp"
 #include "engine/geometry/airframe_description.hpp"
 
 namespace storesep::config {
@@ -68,7 +68,7 @@ struct Configuration {
   geometry::AirframeDescription airframe;
   std::optional<ReleaseDescription> release;
   TrajectorySettings trajectory;
-  clearance::ClearanceOptions clearance;  ///< `/clearance`: contact margin, stroke exclusion, criteria
+  ClearanceSettings clearance;  ///< `/clearance`: contact margin, stroke exclusion, fin thickness, criteria
 };
 
 }  // namespace storesep::config

@@ -216,8 +216,8 @@ TEST(ClearanceConfig, LengthsAreInTheFileUnitsAndAnglesInDegrees) {
   const Configuration config = ParseConfiguration(ReadBundled("single_sc_finned.json"), diagnostics);
   ASSERT_TRUE(diagnostics.Empty());
   const auto& c = config.clearance;
-  EXPECT_DOUBLE_EQ(c.model.fin_thickness_m, 0.02 * 0.3048);
-  EXPECT_EQ(c.stroke_exclusion.rule, clearance::StrokeExclusion::Rule::kUntilEndOfStroke);
+  EXPECT_DOUBLE_EQ(c.fin_thickness_m, 0.02 * 0.3048);
+  EXPECT_EQ(c.stroke_exclusion, StrokeExclusionRule::kUntilEndOfStroke);
   ASSERT_TRUE(c.criteria.min_miss_distance_m && c.criteria.min_vertical_displacement_m);
   EXPECT_DOUBLE_EQ(*c.criteria.min_miss_distance_m, 0.0833 * 0.3048);
   EXPECT_DOUBLE_EQ(*c.criteria.min_vertical_displacement_m, 2.0 * 0.3048);

@@ -1,0 +1,5 @@
+# engine/assembly: configuration structs converted into the physics layers' own inputs.
+storesep_add_test(NAME assembly_option_conversion_test
+  SOURCES option_conversion_test.cpp
+  LIBS storesep::assembly
+  LABELS unit)
