@@ -7,7 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "engine/common/units.hpp"
-#include "engine/config/config_reader.hpp"
+#include "engine/config/config_document.hpp"
 #include "sweep/designs.hpp"
 #include "sweep/hashing.hpp"
 #include "sweep/monte_carlo.hpp"

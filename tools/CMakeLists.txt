@@ -13,7 +13,8 @@ add_library(storesep_cli
   storesep/validate_command.cpp
 )
 add_library(storesep::cli ALIAS storesep_cli)
-target_link_libraries(storesep_cli PUBLIC storesep::sweep)
+# The subcommands print and read JSON themselves (nlohmann), besides what sweep uses it for.
+target_link_libraries(storesep_cli PUBLIC storesep::sweep nlohmann_json::nlohmann_json)
 target_link_libraries(storesep_cli PUBLIC storesep::assembly storesep::config storesep::flow storesep::trajectory PRIVATE storesep::compile_options)
 
 add_executable(storesep storesep/main.cpp)

@@ -1,6 +1,6 @@
 #pragma once
-// Settings of the clearance evaluation of a trajectory (the configuration's `/clearance` object,
-// read by engine/config/clearance_reader.hpp), SI units.
+// Settings of the clearance evaluation of a trajectory, SI units; engine/assembly fills them from
+// the configuration's `/clearance` object (config::ClearanceSettings).
 
 #include "engine/clearance/separation_criteria.hpp"
 

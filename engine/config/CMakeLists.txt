@@ -1,4 +1,7 @@
 # JSON configuration -> plain parameter structs; the only engine code that sees nlohmann-json.
+# nlohmann-json is PRIVATE: config_reader.hpp and configuration.hpp are JSON-free; targets that
+# include the JSON-taking headers (config_document.hpp, json_file.hpp, json_reader.hpp,
+# clearance_reader.hpp) link nlohmann_json themselves.
 add_library(storesep_config
   clearance_reader.cpp
   config_checks.cpp
@@ -8,5 +11,5 @@ add_library(storesep_config
 )
 add_library(storesep::config ALIAS storesep_config)
 target_link_libraries(storesep_config
-  PUBLIC storesep::geometry storesep::common nlohmann_json::nlohmann_json
-  PRIVATE storesep::compile_options)
+  PUBLIC storesep::geometry storesep::common
+  PRIVATE nlohmann_json::nlohmann_json storesep::compile_options)

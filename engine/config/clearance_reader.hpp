@@ -2,6 +2,7 @@
 // Reads the configuration's optional `/clearance` object (results_schema/config.schema.json) into
 // config::ClearanceSettings, converting lengths from the file's unit system; and the criteria
 // object alone, for other documents that carry safe-separation criteria (e.g. a study spec).
+// A JSON-taking header (ObjectReader): its users link nlohmann-json themselves (config_document.hpp).
 
 #include <optional>
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/config/clearance_reader.hpp"
+#include "engine/config/config_document.hpp"
 #include "engine/config/config_checks.hpp"
 #include "engine/config/json_file.hpp"
 #include "engine/config/json_reader.hpp"

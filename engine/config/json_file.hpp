@@ -1,5 +1,6 @@
 #pragma once
-// Reading a JSON document from disk with errors that name the file, line and column.
+// Reading a JSON document from disk with errors that name the file, line and column. A JSON-taking
+// header: its users link nlohmann-json themselves (config_document.hpp says why).
 
 #include <filesystem>
 #include <optional>

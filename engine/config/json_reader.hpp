@@ -2,7 +2,8 @@
 // A strict typed reader over nlohmann::json: every key must be read or it is reported as unknown,
 // every value is checked for type and range, every problem is recorded with its JSON pointer and
 // reading goes on, so a file's errors are all reported at once. Dimensional values are converted
-// from the file's unit system to SI here and nowhere else.
+// from the file's unit system to SI here and nowhere else. A JSON-taking header: its users link
+// nlohmann-json themselves (config_document.hpp says why).
 
 #include <initializer_list>
 #include <optional>

@@ -1,11 +1,11 @@
 storesep_add_test(NAME config_reader_test
   SOURCES config_reader_test.cpp
-  LIBS storesep::config
+  LIBS storesep::config nlohmann_json::nlohmann_json
   LABELS unit)
 
 storesep_add_test(NAME config_schema_agreement_test
   SOURCES schema_agreement_test.cpp
-  LIBS storesep::config
+  LIBS storesep::config nlohmann_json::nlohmann_json
   LABELS unit)
 
 # The JSON Schema is the documented contract; Debian's python3-jsonschema checks it.

@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "engine/config/config_document.hpp"
 #include "engine/config/json_file.hpp"
 
 namespace storesep::config {

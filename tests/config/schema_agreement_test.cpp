@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/config/config_reader.hpp"
+#include "engine/config/config_document.hpp"
 
 namespace storesep::config {
 namespace {

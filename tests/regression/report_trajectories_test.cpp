@@ -12,7 +12,7 @@
 #include "engine/assembly/airframe_flow_options.hpp"
 #include "engine/assembly/store_case_assembly.hpp"
 #include "engine/common/units.hpp"
-#include "engine/config/config_reader.hpp"
+#include "engine/config/config_document.hpp"
 #include "engine/config/json_file.hpp"
 #include "engine/trajectory/simulate.hpp"
 

@@ -1,14 +1,14 @@
 storesep_add_test(NAME trajectory_simulate_test
   SOURCES simulate_test.cpp
-  LIBS storesep::assembly storesep::trajectory storesep::config
+  LIBS storesep::assembly storesep::trajectory storesep::config nlohmann_json::nlohmann_json
   LABELS verification)
 
 storesep_add_test(NAME trajectory_store_aerodynamics_test
   SOURCES store_aerodynamics_test.cpp
-  LIBS storesep::assembly storesep::trajectory storesep::config
+  LIBS storesep::assembly storesep::trajectory storesep::config nlohmann_json::nlohmann_json
   LABELS verification)
 
 storesep_add_test(NAME trajectory_clearance_test
   SOURCES clearance_trajectory_test.cpp
-  LIBS storesep::assembly storesep::trajectory storesep::config
+  LIBS storesep::assembly storesep::trajectory storesep::config nlohmann_json::nlohmann_json
   LABELS verification)

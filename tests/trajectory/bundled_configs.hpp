@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "engine/config/config_reader.hpp"
+#include "engine/config/config_document.hpp"
 #include "engine/config/json_file.hpp"
 
 namespace storesep::trajectory::testing {
