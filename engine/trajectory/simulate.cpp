@@ -70,150 +70,220 @@ class EjectorLoads {
   std::vector<Vec3> start_A_;
 };
 
+using DenseStepper = odeint::result_of::make_dense_output<odeint::runge_kutta_dopri5<StateArray>>::type;
+
+/// A foot reaching its stroke inside an accepted step.
+struct StrokeEvent {
+  std::size_t foot;
+  double t_s;
+};
+
+/// One trajectory from release to its end. Each accepted step of the integrator is cut short at
+/// the first ejector foot to reach its stroke (the ejector loads are discontinuous there), checked
+/// for clearance on the dense output, then resampled onto the output grid; the integration
+/// restarts after a stroke event and stops at a contact, the end time or a failure.
+///
+/// Run() is called once; the object lives for one SimulateTrajectory call.
+class TrajectoryIntegration {
+ public:
+  TrajectoryIntegration(const flow::AirframeFlow& airframe, const StoreCase& store_case, TrajectoryWorkspace& workspace)
+      : airframe_(airframe),
+        case_(store_case),
+        options_(store_case.integration),
+        workspace_(workspace),
+        aerodynamics_(store_case),
+        ejectors_(store_case),
+        recorder_(store_case),
+        tracker_(MakeTracker(store_case, ejectors_.Count())),
+        stepper_(odeint::make_dense_output(options_.absolute_tolerance, options_.relative_tolerance,
+                                           odeint::runge_kutta_dopri5<StateArray>())),
+        output_count_(static_cast<std::size_t>(std::floor(options_.end_time_s / options_.output_interval_s + 1e-9)) + 1),
+        stroke_pending_(ejectors_.Count() > 0) {}
+
+  TrajectoryResult Run() {
+    try {
+      const StateArray x = dynamics::PackState(case_.initial_state);
+      stepper_.initialize(x, 0.0, std::min(1e-3, options_.output_interval_s));
+      if (tracker_) contact_ = tracker_->Start(0.0, PoseOf(case_.initial_state));
+      if (contact_) {
+        Record(0.0, x);
+        return Finish(TrajectoryStatus::kCollision, 0.0, CollisionMessage(*contact_));
+      }
+      while (true) {
+        const auto [t0, t1] = stepper_.do_step(
+            [this](const StateArray& state, StateArray& dxdt, double t) { CalcDerivative(state, dxdt, t); });
+        ++result_.accepted_steps;
+        const std::optional<StrokeEvent> stroke_event = LocateStrokeEvent(t0, t1);
+        const double t_segment_end = stroke_event ? stroke_event->t_s : t1;
+
+        // Clearance over the segment on the dense output, before the outputs: a contact ends the
+        // trajectory and the history with it.
+        if (tracker_) {
+          contact_ = tracker_->Step(t0, std::min(t_segment_end, options_.end_time_s),
+                                    [this](double t) { return DenseOutputPose(t); });
+        }
+        RecordOutputsThrough(contact_ ? contact_->t_s : std::min(t_segment_end, options_.end_time_s));
+        if (contact_) return Finish(TrajectoryStatus::kCollision, contact_->t_s, CollisionMessage(*contact_));
+
+        if (stroke_event) {
+          RestartAtStrokeEnd(*stroke_event);
+          continue;
+        }
+        if (std::optional<TrajectoryResult> finished = FinishIfDone(t0, t1)) return std::move(*finished);
+      }
+    } catch (const odeint::step_adjustment_error& error) {
+      return Finish(TrajectoryStatus::kStepTooSmall, result_.t_end_s, std::string("integrator: ") + error.what());
+    } catch (const std::exception& error) {
+      return Finish(TrajectoryStatus::kInternalError, result_.t_end_s, error.what());
+    }
+  }
+
+ private:
+  /// The clearance tracker of the case, if it has a clearance model; without ejectors the
+  /// carrying components count from the start.
+  static std::optional<clearance::ClearanceTracker> MakeTracker(const StoreCase& c, std::size_t ejector_count) {
+    std::optional<clearance::ClearanceTracker> tracker;
+    if (c.clearance_model) {
+      tracker.emplace(*c.clearance_model, c.clearance, c.carriage_state.p_AO_A, c.ejector_direction_A);
+      if (ejector_count == 0) tracker->SetStrokeEnded(0.0);
+    }
+    return tracker;
+  }
+
+  /// The equations of motion with the aerodynamic and ejector loads (report App. II).
+  void CalcDerivative(const StateArray& x, StateArray& dxdt, double t) {
+    ++evaluations_;
+    const auto loads_fn = [&](double, const dynamics::RigidBodyState& s) {
+      const AerodynamicLoads aero = aerodynamics_.Evaluate(airframe_, s, workspace_.aerodynamics);
+      return aero.loads_B + ejectors_.At(s);
+    };
+    dynamics::CalcStateDerivative(case_.mass, case_.flight.g_A, loads_fn, x, dxdt, t);
+  }
+
+  /// The store pose at `t_s` inside the last accepted step.
+  clearance::StorePose DenseOutputPose(double t_s) const {
+    StateArray sample;
+    stepper_.calc_state(t_s, sample);
+    return PoseOf(dynamics::UnpackState(sample));
+  }
+
+  /// The first active foot whose travel at the end of the step [t0, t1] reaches its stroke, with
+  /// the time it does, located by bisection on the dense output.
+  std::optional<StrokeEvent> LocateStrokeEvent(double t0, double t1) const {
+    std::optional<StrokeEvent> first;
+    StateArray probe;
+    for (std::size_t k = 0; k < ejectors_.Count(); ++k) {
+      if (!ejectors_.Active(k)) continue;
+      if (ejectors_.Travel(k, dynamics::UnpackState(stepper_.current_state())) < ejectors_.Stroke(k)) continue;
+      double lo = t0, hi = t1;
+      for (int iteration = 0; iteration < 60 && hi - lo > 1e-13; ++iteration) {
+        const double mid = 0.5 * (lo + hi);
+        stepper_.calc_state(mid, probe);
+        (ejectors_.Travel(k, dynamics::UnpackState(probe)) < ejectors_.Stroke(k) ? lo : hi) = mid;
+      }
+      if (hi < (first ? first->t_s : t1)) first = StrokeEvent{k, hi};
+    }
+    return first;
+  }
+
+  double OutputTime(std::size_t k) const { return std::min(k * options_.output_interval_s, options_.end_time_s); }
+
+  /// Records the output times of the last step up to `t_record_end_s` from its dense output.
+  void RecordOutputsThrough(double t_record_end_s) {
+    while (next_output_ < output_count_ && OutputTime(next_output_) <= t_record_end_s + 1e-12) {
+      StateArray out;
+      stepper_.calc_state(OutputTime(next_output_), out);
+      Record(OutputTime(next_output_), out);
+      ++next_output_;
+    }
+  }
+
+  void Record(double t, const StateArray& x) {
+    const dynamics::RigidBodyState s = dynamics::UnpackState(x);
+    const clearance::ClearanceSample nearest = tracker_ ? tracker_->Sample(t, PoseOf(s)) : clearance::ClearanceSample{};
+    recorder_.Record(t, s, aerodynamics_.Evaluate(airframe_, s, workspace_.aerodynamics), nearest);
+  }
+
+  /// The foot of `event` stops pushing; when it was the last, the end of the stroke is recorded and
+  /// the carrying components start to count. The integration restarts at the event, since the
+  /// loads jump there.
+  void RestartAtStrokeEnd(const StrokeEvent& event) {
+    StateArray restart;
+    stepper_.calc_state(event.t_s, restart);
+    ejectors_.Deactivate(event.foot);
+    if (stroke_pending_ && !ejectors_.AnyActive()) {
+      const auto s = dynamics::UnpackState(restart);
+      result_.end_of_stroke = {true, event.t_s, s.q_AB.toRotationMatrix().col(2).dot(s.v_AO_A), s.w_AB_B.y()};
+      stroke_pending_ = false;
+      if (tracker_) tracker_->SetStrokeEnded(event.t_s);
+    }
+    stepper_.initialize(restart, event.t_s, std::max(stepper_.current_time_step(), 1e-6));
+  }
+
+  /// After a step without events: the result if the state went non-finite, the end time is reached
+  /// or the step size collapsed; nothing if the integration goes on.
+  std::optional<TrajectoryResult> FinishIfDone(double t0, double t1) {
+    // |q| drift is harmless: UnpackState projects q onto the unit sphere for every use.
+    if (!AllFinite(stepper_.current_state())) {
+      return Finish(TrajectoryStatus::kNonfiniteState, t1, "non-finite state at t = " + std::to_string(t1) + " s");
+    }
+    if (t1 >= options_.end_time_s) {
+      return Finish(TrajectoryStatus::kReachedEndTime, options_.end_time_s, "reached the end time");
+    }
+    const double min_step = 1e-12 * std::max(options_.end_time_s, 1.0);
+    if (t1 - t0 < min_step) {
+      std::ostringstream message;
+      message << "step size collapsed to " << (t1 - t0) << " s at t = " << t1 << " s";
+      return Finish(TrajectoryStatus::kStepTooSmall, t1, message.str());
+    }
+    return std::nullopt;
+  }
+
+  std::string CollisionMessage(const clearance::Contact& contact) const {
+    std::ostringstream message;
+    message << "collision with " << case_.clearance_model->Components()[contact.component].name << " at t = "
+            << contact.t_s << " s";
+    return message.str();
+  }
+
+  /// The result with its status, the history recorded so far and, with a clearance model, the
+  /// clearance summary and the verdict of the case's criteria.
+  TrajectoryResult Finish(TrajectoryStatus status, double t, std::string message) {
+    result_.status = status;
+    result_.t_end_s = t;
+    result_.message = std::move(message);
+    result_.derivative_evaluations = evaluations_;
+    result_.maxima = recorder_.Maxima();
+    result_.history = recorder_.Take();
+    if (tracker_) {
+      result_.clearance = SummarizeClearance(*tracker_, contact_);
+      result_.clearance.verdict = clearance::EvaluateSeparationCriteria(case_.clearance.criteria, CriteriaInputsFor(result_));
+    }
+    return std::move(result_);
+  }
+
+  const flow::AirframeFlow& airframe_;
+  const StoreCase& case_;
+  const IntegrationOptions& options_;
+  TrajectoryWorkspace& workspace_;
+  const StoreAerodynamics aerodynamics_;
+  EjectorLoads ejectors_;
+  HistoryRecorder recorder_;
+  std::optional<clearance::ClearanceTracker> tracker_;
+  std::optional<clearance::Contact> contact_;
+  DenseStepper stepper_;
+  TrajectoryResult result_;
+  int evaluations_ = 0;
+  std::size_t next_output_ = 0;
+  const std::size_t output_count_;
+  bool stroke_pending_;
+};
+
 }  // namespace
 
 TrajectoryResult SimulateTrajectory(const flow::AirframeFlow& airframe, const StoreCase& store_case,
                                     TrajectoryWorkspace& workspace) {
-  TrajectoryResult result;
-  const StoreAerodynamics aerodynamics(store_case);
-  EjectorLoads ejectors(store_case);
-  HistoryRecorder recorder(store_case);
-  const IntegrationOptions& options = store_case.integration;
-  const double end_time = options.end_time_s;
-  int evaluations = 0;
-
-  const auto system = [&](const StateArray& x, StateArray& dxdt, double t) {
-    ++evaluations;
-    const auto loads_fn = [&](double, const dynamics::RigidBodyState& s) {
-      const AerodynamicLoads aero = aerodynamics.Evaluate(airframe, s, workspace.aerodynamics);
-      return aero.loads_B + ejectors.At(s);
-    };
-    dynamics::CalcStateDerivative(store_case.mass, store_case.flight.g_A, loads_fn, x, dxdt, t);
-  };
-  std::optional<clearance::ClearanceTracker> tracker;
-  if (store_case.clearance_model) {
-    tracker.emplace(*store_case.clearance_model, store_case.clearance, store_case.carriage_state.p_AO_A,
-                    store_case.ejector_direction_A);
-    if (ejectors.Count() == 0) tracker->SetStrokeEnded(0.0);
-  }
-  std::optional<clearance::Contact> contact;
-  const auto record = [&](double t, const StateArray& x) {
-    const dynamics::RigidBodyState s = dynamics::UnpackState(x);
-    const clearance::ClearanceSample nearest = tracker ? tracker->Sample(t, PoseOf(s)) : clearance::ClearanceSample{};
-    recorder.Record(t, s, aerodynamics.Evaluate(airframe, s, workspace.aerodynamics), nearest);
-  };
-  const auto finish = [&](TrajectoryStatus status, double t, std::string message) {
-    result.status = status;
-    result.t_end_s = t;
-    result.message = std::move(message);
-    result.derivative_evaluations = evaluations;
-    result.maxima = recorder.Maxima();
-    result.history = recorder.Take();
-    if (tracker) {
-      result.clearance = SummarizeClearance(*tracker, contact);
-      result.clearance.verdict = clearance::EvaluateSeparationCriteria(store_case.clearance.criteria, CriteriaInputsFor(result));
-    }
-    return result;
-  };
-  const auto collision_message = [&](const clearance::Contact& c) {
-    std::ostringstream message;
-    message << "collision with " << store_case.clearance_model->Components()[c.component].name << " at t = " << c.t_s
-            << " s";
-    return message.str();
-  };
-
-  try {
-    auto stepper = odeint::make_dense_output(options.absolute_tolerance, options.relative_tolerance,
-                                             odeint::runge_kutta_dopri5<StateArray>());
-    StateArray x = dynamics::PackState(store_case.initial_state);
-    const double initial_step = std::min(1e-3, options.output_interval_s);
-    stepper.initialize(x, 0.0, initial_step);
-    if (tracker) contact = tracker->Start(0.0, PoseOf(store_case.initial_state));
-    if (contact) {
-      record(0.0, x);
-      return finish(TrajectoryStatus::kCollision, 0.0, collision_message(*contact));
-    }
-    std::size_t next_output = 0;
-    const auto output_time = [&](std::size_t k) { return std::min(k * options.output_interval_s, end_time); };
-    const std::size_t output_count = static_cast<std::size_t>(std::floor(end_time / options.output_interval_s + 1e-9)) + 1;
-    const double min_step = 1e-12 * std::max(end_time, 1.0);
-    bool stroke_pending = ejectors.Count() > 0;
-
-    while (true) {
-      const auto [t0, t1] = stepper.do_step(system);
-      ++result.accepted_steps;
-      double t_segment_end = t1;
-
-      // Ejector events: the first foot to reach its stroke inside this step ends the segment.
-      std::size_t ended_foot = ejectors.Count();
-      StateArray probe;
-      for (std::size_t k = 0; k < ejectors.Count(); ++k) {
-        if (!ejectors.Active(k)) continue;
-        if (ejectors.Travel(k, dynamics::UnpackState(stepper.current_state())) < ejectors.Stroke(k)) continue;
-        double lo = t0, hi = t1;
-        for (int iteration = 0; iteration < 60 && hi - lo > 1e-13; ++iteration) {
-          const double mid = 0.5 * (lo + hi);
-          stepper.calc_state(mid, probe);
-          (ejectors.Travel(k, dynamics::UnpackState(probe)) < ejectors.Stroke(k) ? lo : hi) = mid;
-        }
-        if (hi < t_segment_end) {
-          t_segment_end = hi;
-          ended_foot = k;
-        }
-      }
-
-      // Clearance over the segment on the dense output, before the outputs: a contact ends the
-      // trajectory and the history with it.
-      if (tracker) {
-        contact = tracker->Step(t0, std::min(t_segment_end, end_time), [&](double t) {
-          StateArray sample;
-          stepper.calc_state(t, sample);
-          return PoseOf(dynamics::UnpackState(sample));
-        });
-      }
-      const double t_record_end = contact ? contact->t_s : std::min(t_segment_end, end_time);
-      while (next_output < output_count && output_time(next_output) <= t_record_end + 1e-12) {
-        StateArray out;
-        stepper.calc_state(output_time(next_output), out);
-        record(output_time(next_output), out);
-        ++next_output;
-      }
-
-      if (contact) return finish(TrajectoryStatus::kCollision, contact->t_s, collision_message(*contact));
-
-      if (ended_foot < ejectors.Count()) {
-        StateArray restart;
-        stepper.calc_state(t_segment_end, restart);
-        ejectors.Deactivate(ended_foot);
-        if (stroke_pending && !ejectors.AnyActive()) {
-          const auto s = dynamics::UnpackState(restart);
-          result.end_of_stroke = {true, t_segment_end, s.q_AB.toRotationMatrix().col(2).dot(s.v_AO_A), s.w_AB_B.y()};
-          stroke_pending = false;
-          if (tracker) tracker->SetStrokeEnded(t_segment_end);
-        }
-        stepper.initialize(restart, t_segment_end, std::max(stepper.current_time_step(), 1e-6));
-        continue;
-      }
-
-      // |q| drift is harmless: UnpackState projects q onto the unit sphere for every use.
-      const StateArray& current = stepper.current_state();
-      if (!AllFinite(current)) {
-        return finish(TrajectoryStatus::kNonfiniteState, t1, "non-finite state at t = " + std::to_string(t1) + " s");
-      }
-      if (t1 >= end_time) {
-        return finish(TrajectoryStatus::kReachedEndTime, end_time, "reached the end time");
-      }
-      if (t1 - t0 < min_step) {
-        std::ostringstream message;
-        message << "step size collapsed to " << (t1 - t0) << " s at t = " << t1 << " s";
-        return finish(TrajectoryStatus::kStepTooSmall, t1, message.str());
-      }
-    }
-  } catch (const odeint::step_adjustment_error& error) {
-    return finish(TrajectoryStatus::kStepTooSmall, result.t_end_s, std::string("integrator: ") + error.what());
-  } catch (const std::exception& error) {
-    return finish(TrajectoryStatus::kInternalError, result.t_end_s, error.what());
-  }
+  return TrajectoryIntegration(airframe, store_case, workspace).Run();
 }
 
 }  // namespace storesep::trajectory
