@@ -1,6 +1,7 @@
 #pragma once
 // A whole configuration as plain data (report 6.2's input list), SI units, radians. Produced by
-// ParseConfiguration (config_reader.hpp); no JSON types appear here.
+// LoadConfiguration (config_reader.hpp) or ParseConfiguration (config_document.hpp); no JSON types
+// appear here.
 
 #include <map>
 #include <optional>
