@@ -9,6 +9,7 @@ add_subdirectory(loads)
 add_subdirectory(flow_field)
 add_subdirectory(sweep)
 add_subdirectory(trajectory)
+add_subdirectory(assembly)
 add_subdirectory(regression)
 add_subdirectory(docs)
 

@@ -16,8 +16,9 @@ add_library(storesep_cli
   storesep/validate_command.cpp
 )
 add_library(storesep::cli ALIAS storesep_cli)
-target_link_libraries(storesep_cli PUBLIC storesep::sweep)
-target_link_libraries(storesep_cli PUBLIC storesep::config storesep::flow storesep::trajectory PRIVATE storesep::compile_options)
+# The subcommands print and read JSON themselves (nlohmann), besides what sweep uses it for.
+target_link_libraries(storesep_cli PUBLIC storesep::sweep nlohmann_json::nlohmann_json)
+target_link_libraries(storesep_cli PUBLIC storesep::assembly storesep::config storesep::flow storesep::trajectory PRIVATE storesep::compile_options)
 
 add_executable(storesep storesep/main.cpp)
 target_link_libraries(storesep PRIVATE storesep::cli CLI11::CLI11 storesep::compile_options)

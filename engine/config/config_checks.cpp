@@ -250,6 +250,12 @@ class ConfigChecker {
 
   void CheckRelease() {
     if (!config_.release) return;
+    // The store loads scale with the dynamic pressure: at zero airspeed the trajectory would be a
+    // drop in still air with aerodynamic angles of 0/0, not a separation at the flight condition.
+    if (!config_.flight.velocity_mps && config_.flight.mach == 0.0) {
+      Report(d_, "/flight/mach", "0",
+             "must be > 0 for a released store (its loads need an airspeed; or give /flight/velocity)");
+    }
     const auto& release = *config_.release;
     const auto store = std::find_if(config_.airframe.stores.begin(), config_.airframe.stores.end(),
                                     [&](const auto& s) { return s.name == release.store; });

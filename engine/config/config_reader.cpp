@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/config/clearance_reader.hpp"
+#include "engine/config/config_document.hpp"
 #include "engine/config/config_checks.hpp"
 #include "engine/config/json_file.hpp"
 #include "engine/config/json_reader.hpp"
@@ -289,8 +290,8 @@ ReleaseDescription ReadRelease(ObjectReader in) {
   return release;
 }
 
-TrajectoryOptions ReadTrajectory(std::optional<ObjectReader> in) {
-  TrajectoryOptions options;
+TrajectorySettings ReadTrajectory(std::optional<ObjectReader> in) {
+  TrajectorySettings options;
   if (!in) return options;
   options.mode = in->ChoiceOr("mode", options.mode, {{"free_flight", TrajectoryMode::kFreeFlight}, {"captive", TrajectoryMode::kCaptive}});
   options.damping = in->BoolOr("damping", options.damping);
@@ -349,7 +350,7 @@ Configuration ParseConfiguration(const nlohmann::json& document, Diagnostics& di
   }
   if (auto release = root.OptionalObject("release")) config.release = ReadRelease(std::move(*release));
   config.trajectory = ReadTrajectory(root.OptionalObject("trajectory"));
-  config.clearance = ReadClearanceOptions(root.OptionalObject("clearance"));
+  config.clearance = ReadClearanceSettings(root.OptionalObject("clearance"));
   root.Finish();
 
   // Cross-component rules need the structure to be sound.

@@ -1,14 +1,15 @@
 #pragma once
 // A whole configuration as plain data (report 6.2's input list), SI units, radians. Produced by
-// ParseConfiguration (config_reader.hpp); no JSON types appear here.
+// LoadConfiguration (config_reader.hpp) or ParseConfiguration (config_document.hpp); no JSON types
+// appear here.
 
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "engine/clearance/clearance_options.hpp"
 #include "engine/common/units.hpp"
+#include "engine/config/clearance_settings.hpp"
 #include "engine/geometry/airframe_description.hpp"
 
 namespace storesep::config {
@@ -44,10 +45,12 @@ struct ReleaseDescription {
   std::vector<EjectorFoot> ejectors;
 };
 
+/// The `/trajectory` object's "mode": "free_flight" or "captive".
 enum class TrajectoryMode { kFreeFlight, kCaptive };
 
-/// Trajectory options of report 6.2 and integration settings.
-struct TrajectoryOptions {
+/// The `/trajectory` object: options of report 6.2 and integration settings (engine/assembly
+/// turns them into trajectory::TrajectoryOptions and trajectory::IntegrationOptions).
+struct TrajectorySettings {
   TrajectoryMode mode = TrajectoryMode::kFreeFlight;
   bool damping = true;
   bool rolling_moment = true;
@@ -65,8 +68,8 @@ struct Configuration {
   FlightCondition flight;
   geometry::AirframeDescription airframe;
   std::optional<ReleaseDescription> release;
-  TrajectoryOptions trajectory;
-  clearance::ClearanceOptions clearance;  ///< `/clearance`: contact margin, stroke exclusion, criteria
+  TrajectorySettings trajectory;
+  ClearanceSettings clearance;  ///< `/clearance`: contact margin, stroke exclusion, fin thickness, criteria
 };
 
 }  // namespace storesep::config

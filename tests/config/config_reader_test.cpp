@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "engine/config/config_document.hpp"
 #include "engine/config/json_file.hpp"
 
 namespace storesep::config {
@@ -121,6 +122,20 @@ TEST(ConfigErrors, MachMustBeSubsonic) {
   EXPECT_THAT(ErrorsOf(SingleStoreWith("/flight/mach", 1.0)), ElementsAre("x.json: /flight/mach = 1.0: must be < 1"));
 }
 
+TEST(ConfigErrors, AReleasedStoreNeedsAnAirspeed) {
+  // Mach 0 without a velocity: no dynamic pressure, so no loads to separate the store with.
+  EXPECT_THAT(ErrorsOf(SingleStoreWith("/flight/mach", 0)),
+              ElementsAre("x.json: /flight/mach = 0: must be > 0 for a released store (its loads need an airspeed; "
+                          "or give /flight/velocity)"));
+  json with_velocity = SingleStoreWith("/flight/mach", 0);
+  with_velocity["flight"]["velocity"] = 250.0;
+  EXPECT_THAT(ErrorsOf(with_velocity), ElementsAre());
+  // Without a release the flow surveys at Mach 0 stay valid (they report ratios to V).
+  json no_release = SingleStoreWith("/flight/mach", 0);
+  no_release.erase("release");
+  EXPECT_THAT(ErrorsOf(no_release), ElementsAre());
+}
+
 TEST(ConfigErrors, StoreOverlappingPylon) {
   // Raised 0.293 ft: its top (zeta 1.6 - 0.625 ft) is then above the pylon tip at zeta 1.268 ft.
   // The overlap is the smaller way out: sideways by the NACA 0008 pylon's half thickness, 0.04 x 6 ft.
@@ -216,8 +231,8 @@ TEST(ClearanceConfig, LengthsAreInTheFileUnitsAndAnglesInDegrees) {
   const Configuration config = ParseConfiguration(ReadBundled("single_sc_finned.json"), diagnostics);
   ASSERT_TRUE(diagnostics.Empty());
   const auto& c = config.clearance;
-  EXPECT_DOUBLE_EQ(c.model.fin_thickness_m, 0.02 * 0.3048);
-  EXPECT_EQ(c.stroke_exclusion.rule, clearance::StrokeExclusion::Rule::kUntilEndOfStroke);
+  EXPECT_DOUBLE_EQ(c.fin_thickness_m, 0.02 * 0.3048);
+  EXPECT_EQ(c.stroke_exclusion, StrokeExclusionRule::kUntilEndOfStroke);
   ASSERT_TRUE(c.criteria.min_miss_distance_m && c.criteria.min_vertical_displacement_m);
   EXPECT_DOUBLE_EQ(*c.criteria.min_miss_distance_m, 0.0833 * 0.3048);
   EXPECT_DOUBLE_EQ(*c.criteria.min_vertical_displacement_m, 2.0 * 0.3048);

@@ -9,14 +9,18 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "engine/assembly/airframe_flow_options.hpp"
+#include "engine/assembly/store_case_assembly.hpp"
 #include "engine/common/units.hpp"
-#include "engine/config/config_reader.hpp"
+#include "engine/config/config_document.hpp"
 #include "engine/config/json_file.hpp"
 #include "engine/trajectory/simulate.hpp"
 
 namespace storesep::trajectory {
 namespace {
 
+using assembly::AirframeFlowOptionsFor;
+using assembly::MakeStoreCase;
 using nlohmann::json;
 const std::filesystem::path kSource(STORESEP_SOURCE_DIR);
 

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/assembly/store_case_assembly.hpp"
 #include "engine/trajectory/simulate.hpp"
 #include "sweep/build_info.hpp"
 #include "sweep/flow_builder.hpp"
@@ -36,7 +37,7 @@ trajectory::TrajectoryResult Recompute(const sweep::MaterializedRun& run) {
   }
   try {
     trajectory::TrajectoryWorkspace workspace;
-    return trajectory::SimulateTrajectory(*flow, trajectory::MakeStoreCase(*run.configuration), workspace);
+    return trajectory::SimulateTrajectory(*flow, assembly::MakeStoreCase(*run.configuration), workspace);
   } catch (const std::invalid_argument& error) {
     return sweep::FailedResult(TrajectoryStatus::kInvalidInput, error.what());
   } catch (const std::exception& error) {
