@@ -10,14 +10,15 @@ std::shared_ptr<const flow::AirframeFlow> BuildAirframeFlow(const config::Config
       configuration.airframe, assembly::AirframeFlowOptionsFor(configuration), std::move(shared_wing)));
 }
 
-WingSolutionCache::Entry& WingSolutionCache::EntryFor(std::uint64_t key) {
+WingSolutionCache::Entry& WingSolutionCache::EntryFor(const assembly::FlowKey& key) {
   const std::lock_guard lock(mutex_);
   auto& entry = entries_[key];
   if (!entry) entry = std::make_unique<Entry>();
   return *entry;
 }
 
-std::shared_ptr<const flow::AirframeFlow> WingSolutionCache::Build(std::uint64_t key, const config::Configuration& configuration,
+std::shared_ptr<const flow::AirframeFlow> WingSolutionCache::Build(const assembly::FlowKey& key,
+                                                                   const config::Configuration& configuration,
                                                                    const FlowBuilder& build_flow) {
   Entry& entry = EntryFor(key);
   std::shared_ptr<const flow::AirframeFlow> built_here;

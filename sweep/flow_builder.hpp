@@ -8,12 +8,13 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
-#include <map>
+#include <unordered_map>
 #include <memory>
 #include <mutex>
 
 #include <tbb/collaborative_call_once.h>
 
+#include "engine/assembly/flow_key.hpp"
 #include "engine/config/configuration.hpp"
 #include "engine/flow/airframe_flow.hpp"
 
@@ -28,7 +29,8 @@ using FlowBuilder = std::function<std::shared_ptr<const flow::AirframeFlow>(
 std::shared_ptr<const flow::AirframeFlow> BuildAirframeFlow(const config::Configuration& configuration,
                                                             std::shared_ptr<const flow::WingPylonSolution> shared_wing = nullptr);
 
-/// One wing-pylon solution per key (FlowGroup::wing_solution_key: airframe and Mach number), so the
+/// One wing-pylon solution per key (FlowGroup::wing_solution_key: airframe and Mach number, compared
+/// by value), so the
 /// lattice is factored and solved once per Mach number however many alphas and released stores
 /// a study has (the solution superposes any alpha, wing_pylon_solution.hpp). The first group of a
 /// key builds its flow from scratch and publishes the solution; groups of the same key that
@@ -38,7 +40,7 @@ std::shared_ptr<const flow::AirframeFlow> BuildAirframeFlow(const config::Config
 /// strips and two circulation vectors) and kept for the whole study.
 class WingSolutionCache {
  public:
-  std::shared_ptr<const flow::AirframeFlow> Build(std::uint64_t key, const config::Configuration& configuration,
+  std::shared_ptr<const flow::AirframeFlow> Build(const assembly::FlowKey& key, const config::Configuration& configuration,
                                                   const FlowBuilder& build_flow);
   /// Wing-pylon lattices solved (flows without a wing, or with it ignored, solve none).
   std::size_t SolutionsBuilt() const;
@@ -48,10 +50,10 @@ class WingSolutionCache {
     tbb::collaborative_once_flag once;
     std::shared_ptr<const flow::WingPylonSolution> solution;  // null also when the airframe has no wing
   };
-  Entry& EntryFor(std::uint64_t key);
+  Entry& EntryFor(const assembly::FlowKey& key);
 
   std::mutex mutex_;  // guards the map, not the entries (their once flags do)
-  std::map<std::uint64_t, std::unique_ptr<Entry>> entries_;
+  std::unordered_map<assembly::FlowKey, std::unique_ptr<Entry>, assembly::FlowKeyHash> entries_;
   std::atomic<std::size_t> solutions_built_{0};
 };
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
+#include <unordered_map>
 #include <stdexcept>
 
 #include <tbb/parallel_for.h>
@@ -20,23 +22,22 @@ using nlohmann::json;
 
 std::string RunLabel(std::uint64_t run_id) { return "run " + std::to_string(run_id); }
 
+// The group whose first run is `run` (valid), named by its key.
+FlowGroup NewFlowGroup(const StudyPlan& plan, const PlannedRun& run, assembly::FlowKey key) {
+  const MaterializedRun materialized = MaterializeRun(plan, run);
+  const config::Configuration& configuration = *materialized.configuration;
+  FlowGroup group;
+  group.cache_key = run.cache_key;
+  group.wing_solution_key = assembly::WingSolutionKeyOf(key);
+  group.key = std::move(key);
+  group.mach = configuration.flight.mach;
+  group.alpha_deg = units::RadiansToDegrees(configuration.flight.alpha_rad);
+  group.released_store = configuration.release ? configuration.release->store : "";
+  group.config_json = materialized.document.dump();
+  return group;
+}
+
 }  // namespace
-
-std::uint64_t WingSolutionKeyOf(const json& document, const config::Configuration& configuration) {
-  json airframe = document;
-  for (const char* key : {"name", "description", "flight", "release", "trajectory"}) airframe.erase(key);
-  if (airframe.contains("store_types") && airframe["store_types"].is_object()) {
-    for (auto& [name, type] : airframe["store_types"].items()) {
-      if (type.is_object()) type = json{{"shape", type.value("shape", "")}};
-    }
-  }
-  return HashDouble(configuration.flight.mach, HashString(airframe.dump()));
-}
-
-std::uint64_t CacheKeyOf(const json& document, const config::Configuration& configuration) {
-  const std::uint64_t key = HashDouble(configuration.flight.alpha_rad, WingSolutionKeyOf(document, configuration));
-  return HashString(configuration.release ? configuration.release->store : std::string(), key);
-}
 
 json RunDocument(const StudyPlan& plan, const PlannedRun& run) {
   json document = plan.spec.base_document;
@@ -90,48 +91,48 @@ StudyPlan PlanStudy(const StudySpec& spec) {
   plan.runs.resize(points.size() * samples);
   std::vector<double> end_times(plan.runs.size(), 0.0);
   std::vector<double> intervals(plan.runs.size(), 0.0);
-  tbb::parallel_for(std::size_t{0}, plan.runs.size(), [&](std::size_t i) {
-    PlannedRun& run = plan.runs[i];
-    run.run_id = i;
-    run.sweep_point = i / samples;
-    run.sample = i % samples;
-    run.inputs = points[run.sweep_point];
-    for (auto& value : DrawDispersions(spec.monte_carlo, run.run_id)) run.inputs.push_back(std::move(value));
-    const MaterializedRun materialized = MaterializeRun(plan, run);
-    if (!materialized.configuration) {
-      run.error = materialized.error;
-      return;
-    }
-    run.valid = true;
-    run.cache_key = CacheKeyOf(materialized.document, *materialized.configuration);
-    end_times[i] = materialized.configuration->trajectory.end_time_s;
-    intervals[i] = materialized.configuration->trajectory.output_interval_s;
-  });
-
-  std::map<std::uint64_t, std::size_t> flow_of_key;
-  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
-    PlannedRun& run = plan.runs[i];
-    if (!run.valid) {
-      ++plan.invalid_runs;
-      continue;
-    }
-    if (plan.output_interval_s == 0.0) plan.output_interval_s = intervals[i];
-    // A pointer axis may vary the interval; the common grid takes the finest.
-    plan.output_interval_s = std::min(plan.output_interval_s, intervals[i]);
-    const auto [it, inserted] = flow_of_key.emplace(run.cache_key, plan.flows.size());
-    if (inserted) {
+  // Runs are checked in parallel a block at a time and grouped in run order after each block, so
+  // the flow keys in memory are one block's, whatever the study's size.
+  constexpr std::size_t kBlockRuns = 1024;
+  std::vector<std::optional<assembly::FlowKey>> keys(std::min(plan.runs.size(), kBlockRuns));
+  std::unordered_map<assembly::FlowKey, std::size_t, assembly::FlowKeyHash> flow_of_key;
+  for (std::size_t first = 0; first < plan.runs.size(); first += kBlockRuns) {
+    const std::size_t count = std::min(kBlockRuns, plan.runs.size() - first);
+    tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
+      const std::size_t i = first + k;
+      keys[k].reset();
+      PlannedRun& run = plan.runs[i];
+      run.run_id = i;
+      run.sweep_point = i / samples;
+      run.sample = i % samples;
+      run.inputs = points[run.sweep_point];
+      for (auto& value : DrawDispersions(spec.monte_carlo, run.run_id)) run.inputs.push_back(std::move(value));
       const MaterializedRun materialized = MaterializeRun(plan, run);
-      FlowGroup group;
-      group.cache_key = run.cache_key;
-      group.wing_solution_key = WingSolutionKeyOf(materialized.document, *materialized.configuration);
-      group.mach = materialized.configuration->flight.mach;
-      group.alpha_deg = units::RadiansToDegrees(materialized.configuration->flight.alpha_rad);
-      group.released_store = materialized.configuration->release ? materialized.configuration->release->store : "";
-      group.config_json = materialized.document.dump();
-      plan.flows.push_back(std::move(group));
+      if (!materialized.configuration) {
+        run.error = materialized.error;
+        return;
+      }
+      run.valid = true;
+      keys[k] = assembly::FlowKeyOf(*materialized.configuration);
+      run.cache_key = assembly::DigestOf(*keys[k]);
+      end_times[i] = materialized.configuration->trajectory.end_time_s;
+      intervals[i] = materialized.configuration->trajectory.output_interval_s;
+    });
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t i = first + k;
+      PlannedRun& run = plan.runs[i];
+      if (!run.valid) {
+        ++plan.invalid_runs;
+        continue;
+      }
+      if (plan.output_interval_s == 0.0) plan.output_interval_s = intervals[i];
+      // A pointer axis may vary the interval; the common grid takes the finest.
+      plan.output_interval_s = std::min(plan.output_interval_s, intervals[i]);
+      const auto [it, inserted] = flow_of_key.emplace(*keys[k], plan.flows.size());
+      if (inserted) plan.flows.push_back(NewFlowGroup(plan, run, std::move(*keys[k])));
+      run.flow_index = static_cast<std::int64_t>(it->second);
+      plan.flows[it->second].runs.push_back(run.run_id);
     }
-    run.flow_index = static_cast<std::int64_t>(it->second);
-    plan.flows[it->second].runs.push_back(run.run_id);
   }
   double end_time = 0.0;
   for (std::size_t i = 0; i < plan.runs.size(); ++i) end_time = std::max(end_time, end_times[i]);

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/assembly/flow_key.hpp"
 #include "engine/config/configuration.hpp"
 #include "sweep/study_spec.hpp"
 
@@ -33,14 +34,15 @@ struct PlannedRun {
   std::vector<nlohmann::json> inputs;  ///< one per StudyPlan::parameters
   bool valid = false;
   std::string error;           ///< why the run's configuration is invalid (status invalid_input)
-  std::uint64_t cache_key = 0;
+  std::uint64_t cache_key = 0;   ///< DigestOf its FlowKey: the flow's printed name (grouping compares keys)
   std::int64_t flow_index = -1;  ///< into StudyPlan::flows; -1 when invalid
 };
 
 /// The runs sharing one AirframeFlow.
 struct FlowGroup {
-  std::uint64_t cache_key = 0;
-  std::uint64_t wing_solution_key = 0;  ///< groups with equal keys share one wing-pylon solution
+  assembly::FlowKey key;            ///< what the group's AirframeFlow is built from
+  std::uint64_t cache_key = 0;      ///< DigestOf(key)
+  assembly::FlowKey wing_solution_key;  ///< groups with equal keys share one wing-pylon solution
   double mach = 0.0;
   double alpha_deg = 0.0;
   std::string released_store;
@@ -74,15 +76,5 @@ struct MaterializedRun {
 };
 MaterializedRun MaterializeRun(const StudyPlan& plan, const PlannedRun& run);
 
-/// The AirframeFlow cache key of a valid run: FNV-1a of the configuration document's airframe
-/// part (everything but name, description, flight, release, trajectory, and the mass, aerodynamic
-/// and empennage data of store types, none of which the AirframeFlow sees), then Mach, alpha and
-/// the released store.
-std::uint64_t CacheKeyOf(const nlohmann::json& document, const config::Configuration& configuration);
-
-/// The part of the cache key the wing-pylon solution depends on: the same airframe part and the
-/// Mach number (not alpha: the solution superposes it; not the released store: every carried
-/// store enters the lattice's boundary condition).
-std::uint64_t WingSolutionKeyOf(const nlohmann::json& document, const config::Configuration& configuration);
 
 }  // namespace storesep::sweep

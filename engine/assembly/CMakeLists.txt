@@ -3,6 +3,7 @@
 # options), member by member; the only engine code besides engine/config that reads config.
 add_library(storesep_assembly
   airframe_flow_options.cpp
+  flow_key.cpp
   flight_resolution.cpp
   option_conversion.cpp
   store_case_assembly.cpp
@@ -11,4 +12,4 @@ add_library(storesep::assembly ALIAS storesep_assembly)
 target_link_libraries(storesep_assembly
   PUBLIC storesep::config storesep::trajectory storesep::clearance storesep::loads storesep::dynamics storesep::flow
          storesep::geometry storesep::common
-  PRIVATE storesep::compile_options)
+  PRIVATE Boost::headers storesep::compile_options)

@@ -55,6 +55,7 @@ struct AirframeFlowOptions {
   /// its far-field rule beyond the radius where that errs by at most the stated relative bound
   /// (source_strip_field.hpp). The wing-pylon boundary condition always uses the exact sheets.
   SourceStripFieldOptions thickness_field;
+  bool operator==(const AirframeFlowOptions&) const = default;
 };
 
 /// One fitted body and how well its sources reproduce it.

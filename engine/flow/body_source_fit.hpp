@@ -51,6 +51,7 @@ struct SourceFitParams {
   double rms_relative_radius_error_limit = 0.005;
   double max_radius_error_over_max_radius_limit = 0.02;
   double condition_number_limit = 1e12;
+  bool operator==(const SourceFitParams&) const = default;
 };
 
 /// Problems with the parameters as plain sentences ("field: rule"); empty if valid.

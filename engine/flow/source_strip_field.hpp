@@ -31,6 +31,7 @@ struct SourceStripFieldOptions {
   /// 1 .. n points per direction are all kept; each field point uses, per strip, the cheapest
   /// whose acceptance radius it clears, so its velocity does not depend on the rest of its batch.
   int far_field_points_per_direction = 4;
+  bool operator==(const SourceStripFieldOptions&) const = default;
 };
 
 class SourceStripField {

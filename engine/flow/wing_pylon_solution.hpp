@@ -38,6 +38,7 @@ struct WingPylonOptions {
   /// Vatistas n = 2 core; 0.05 changes the velocity at any control point by < 5e-5 relative).
   double core_fraction = kDefaultCoreFraction;
   ThicknessStripOptions thickness;
+  bool operator==(const WingPylonOptions&) const = default;
 };
 
 /// Everything needed to solve eq 6-7 at one Mach number, before the factorisation.

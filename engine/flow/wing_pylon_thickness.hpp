@@ -17,6 +17,7 @@ struct ThicknessStripOptions {
   /// Chordwise strips per lattice column (wing) or row (pylon); their edges are cosine-spaced,
   /// x/c = (1 - cos(pi j / n)) / 2, to follow the steep envelope near the leading edge.
   int chordwise_strips = 10;
+  bool operator==(const ThicknessStripOptions&) const = default;
 };
 
 /// Strips with strengths sigma per unit free-stream speed (dimensionless; SourceStrip's m/s with V = 1).

@@ -16,6 +16,7 @@ namespace storesep::geometry {
 struct SourcePlacement {
   double first_source_s_over_length = 0.001;
   double spacing_over_local_radius = 0.5;
+  bool operator==(const SourcePlacement&) const = default;
 };
 
 /// A named body of revolution: its profile and how its sources are placed.
@@ -23,6 +24,7 @@ struct BodyShape {
   std::string name;
   BodyProfileSpec profile;
   SourcePlacement sources;
+  bool operator==(const BodyShape&) const = default;
 };
 
 /// Position of a body of revolution (fuselage, rack, store) in the aircraft frame.
@@ -36,10 +38,12 @@ struct BodyPlacement {
   Vec3 AftAxis_A() const;
   /// Point at distance s_m aft of the nose on the axis, in A.
   Vec3 AxisPoint_A(double s_m) const { return p_A_nose_A + s_m * AftAxis_A(); }
+  bool operator==(const BodyPlacement&) const = default;
 };
 
 struct FuselageDescription {
   std::string shape;  ///< key into Configuration::shapes; the nose is at the aircraft-frame origin
+  bool operator==(const FuselageDescription&) const = default;
 };
 
 /// Thickness envelope of a section: NACA 4-digit formula or a table of ordinates (linear between).
@@ -52,6 +56,7 @@ struct ThicknessDistribution {
   /// Slope d(t/c)/d(x/c) of the envelope (report 4.2.3 strip strengths).
   double ThicknessSlopeAt(double x_over_c) const;
   double MaxThicknessRatio() const;
+  bool operator==(const ThicknessDistribution&) const = default;
 };
 
 /// NACA 4-digit mean line y_c/c with maximum camber m at chordwise position p (report 4.2.2:
@@ -61,6 +66,7 @@ struct CamberLine {
   double max_camber_position = 0.4;
   /// Slope dy_c/dx of the mean line at x/c (positive: mean line rising towards the trailing edge).
   double SlopeAt(double x_over_c) const;
+  bool operator==(const CamberLine&) const = default;
 };
 
 enum class SpanwiseSpacing { kUniform, kCosine };
@@ -69,6 +75,7 @@ struct LatticeCounts {
   int chordwise = 4;
   int spanwise = 10;
   SpanwiseSpacing spacing = SpanwiseSpacing::kUniform;
+  bool operator==(const LatticeCounts&) const = default;
 };
 
 /// One spanwise station of the left wing panel (report 4.2.1: leading- and trailing-edge breaks).
@@ -77,6 +84,7 @@ struct WingStation {
   double leading_edge_aft_m = 0.0;  ///< leading edge aft of the root leading edge
   double chord_m = 0.0;
   double twist_rad = 0.0;           ///< local incidence added to the wing incidence (linear between stations)
+  bool operator==(const WingStation&) const = default;
 };
 
 struct WingDescription {
@@ -88,6 +96,7 @@ struct WingDescription {
   ThicknessDistribution thickness;
   CamberLine camber;
   LatticeCounts lattice;
+  bool operator==(const WingDescription&) const = default;
 };
 
 enum class PylonMount { kWing, kFuselage };
@@ -108,6 +117,7 @@ struct PylonDescription {
   double leading_edge_sweep_rad = 0.0;
   ThicknessDistribution thickness;
   LatticeCounts lattice{2, 2, SpanwiseSpacing::kUniform};
+  bool operator==(const PylonDescription&) const = default;
 };
 
 enum class RackKind { kTER, kMER };
@@ -119,6 +129,7 @@ struct RackDescription {
   std::string shape;
   std::string pylon;  ///< the pylon it hangs from
   BodyPlacement placement;
+  bool operator==(const RackDescription&) const = default;
 };
 
 }  // namespace storesep::geometry

@@ -25,6 +25,7 @@ struct AirframeDescription {
   const StoreInstance* FindStore(const std::string& name) const;
   const PylonDescription* FindPylon(const std::string& name) const;
   const RackDescription* FindRack(const std::string& name) const;
+  bool operator==(const AirframeDescription&) const = default;
 };
 
 /// Whether a store hangs under the fuselage rather than the wing (report 5.1 treats the two

@@ -26,6 +26,7 @@ struct ProfileSegment {
   double radius_start_m = 0.0;       ///< ignored for kPolynomial (its coefficients[0])
   double radius_end_m = 0.0;         ///< ignored for kPolynomial
   std::vector<double> coefficients;  ///< kPolynomial only, SI: coefficients[i] in m^(1-i)
+  bool operator==(const ProfileSegment&) const = default;
 };
 
 /// A body profile: either segments (joined end to start) or a table of ordinates
@@ -35,6 +36,7 @@ struct BodyProfileSpec {
   std::vector<double> table_s_m;  ///< strictly increasing, starting at 0 (used when segments is empty)
   std::vector<double> table_r_m;  ///< radius at each table_s_m, >= 0
   BaseKind base = BaseKind::kClosed;
+  bool operator==(const BodyProfileSpec&) const = default;
 };
 
 /// Problems found in a spec, as plain sentences naming the segment or table entry; empty if valid.

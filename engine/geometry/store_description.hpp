@@ -20,6 +20,7 @@ struct MassProperties {
   /// Inertia tensor about the moment center in B. Products follow the report's convention
   /// I_xy = ∫ x y dm, entering the tensor with a minus sign: J = [[Ixx, -Ixy, -Ixz], ...].
   Mat3 inertia_O_B = Mat3::Identity();
+  bool operator==(const MassProperties&) const = default;
 };
 
 enum class EmpennageLayout { kPlanar, kCruciform };
@@ -29,6 +30,7 @@ struct FinPlanform {
   double root_chord_m = 0.0;
   double tip_chord_m = 0.0;
   double leading_edge_sweep_rad = 0.0;
+  bool operator==(const FinPlanform&) const = default;
 };
 
 /// Empennage inputs of report 6.2 and 5.3.
@@ -42,6 +44,7 @@ struct EmpennageDescription {
   /// it is computed from the planform (Helmbold).
   std::optional<double> lift_curve_slope_per_rad;
   FinPlanform planform;
+  bool operator==(const EmpennageDescription&) const = default;
 };
 
 enum class BodyLoadsMethod { kSlenderBody, kSourceDoublet };
@@ -50,6 +53,7 @@ enum class BodyLoadsMethod { kSlenderBody, kSourceDoublet };
 struct SeparationStation {
   bool use_hopkins = true;
   double x_over_length = 1.0;  ///< used when use_hopkins is false
+  bool operator==(const SeparationStation&) const = default;
 };
 
 /// What a store is, independent of where it is carried.
@@ -62,6 +66,7 @@ struct StoreType {
   SeparationStation separation;
   BodyLoadsMethod body_loads = BodyLoadsMethod::kSlenderBody;
   std::optional<EmpennageDescription> empennage;
+  bool operator==(const StoreType&) const = default;
 };
 
 /// One carried store.
@@ -71,6 +76,7 @@ struct StoreInstance {
   std::string carried_on;  ///< pylon or rack name, empty if free (store alone)
   BodyPlacement placement;
   double roll_rad = 0.0;
+  bool operator==(const StoreInstance&) const = default;
 };
 
 }  // namespace storesep::geometry

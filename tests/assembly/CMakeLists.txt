@@ -3,3 +3,8 @@ storesep_add_test(NAME assembly_option_conversion_test
   SOURCES option_conversion_test.cpp
   LIBS storesep::assembly
   LABELS unit)
+
+storesep_add_test(NAME assembly_flow_key_test
+  SOURCES flow_key_test.cpp
+  LIBS storesep::assembly
+  LABELS unit)

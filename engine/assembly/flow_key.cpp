@@ -1,0 +1,73 @@
+#include "engine/assembly/flow_key.hpp"
+
+#include <boost/container_hash/hash.hpp>
+
+#include "engine/assembly/airframe_flow_options.hpp"
+
+namespace storesep::assembly {
+namespace {
+
+void Combine(std::size_t& seed, const geometry::BodyPlacement& placement) {
+  for (int i = 0; i < 3; ++i) boost::hash_combine(seed, placement.p_A_nose_A(i));
+  boost::hash_combine(seed, placement.incidence_rad);
+  boost::hash_combine(seed, placement.yaw_rad);
+}
+
+}  // namespace
+
+FlowKey FlowKeyOf(const config::Configuration& config) {
+  FlowKey key{config.airframe, AirframeFlowOptionsFor(config)};
+  for (auto& [name, type] : key.airframe.store_types) {
+    geometry::StoreType shape_only;
+    shape_only.name = type.name;
+    shape_only.shape = type.shape;
+    type = std::move(shape_only);
+  }
+  return key;
+}
+
+FlowKey WingSolutionKeyOf(const FlowKey& flow_key) {
+  FlowKey key = flow_key;
+  key.options.alpha_rad = 0.0;
+  key.options.released_store.clear();
+  key.options.store_under_fuselage = false;
+  return key;
+}
+
+std::uint64_t DigestOf(const FlowKey& key) {
+  std::size_t seed = 0;
+  boost::hash_combine(seed, key.options.mach);
+  boost::hash_combine(seed, key.options.alpha_rad);
+  boost::hash_combine(seed, key.options.released_store);
+  for (const auto& store : key.airframe.stores) {
+    boost::hash_combine(seed, store.name);
+    boost::hash_combine(seed, store.type);
+    boost::hash_combine(seed, store.carried_on);
+    Combine(seed, store.placement);
+  }
+  for (const auto& pylon : key.airframe.pylons) {
+    boost::hash_combine(seed, pylon.name);
+    boost::hash_combine(seed, pylon.y_m);
+    boost::hash_combine(seed, pylon.height_m);
+  }
+  for (const auto& rack : key.airframe.racks) {
+    boost::hash_combine(seed, rack.name);
+    Combine(seed, rack.placement);
+  }
+  if (key.airframe.wing) {
+    for (const auto& station : key.airframe.wing->stations) {
+      boost::hash_combine(seed, station.y_m);
+      boost::hash_combine(seed, station.chord_m);
+    }
+    boost::hash_combine(seed, key.airframe.wing->lattice.chordwise);
+    boost::hash_combine(seed, key.airframe.wing->lattice.spanwise);
+  }
+  for (const auto& [name, shape] : key.airframe.shapes) {
+    boost::hash_combine(seed, name);
+    for (double r : shape.profile.table_r_m) boost::hash_combine(seed, r);
+    boost::hash_combine(seed, shape.profile.segments.size());
+  }
+  return static_cast<std::uint64_t>(seed);
+}
+
+}  // namespace storesep::assembly
