@@ -18,9 +18,12 @@ option(STORESEP_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
 option(STORESEP_NATIVE "Build with -march=native (binaries for this CPU only)" ON)
 option(STORESEP_BUILD_TESTS "Build the test suite" ON)
 option(STORESEP_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+# CI turns this on (tools/setup.sh with STORESEP_WERROR=1, set by .ci/run) so a new warning fails it.
+option(STORESEP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (-Werror)" OFF)
 
 include(cmake/StoresepOptions.cmake)
 include(cmake/StoresepDependencies.cmake)
+include(cmake/StoresepGcc105593.cmake)
 
 add_subdirectory(engine)
 add_subdirectory(sweep)
@@ -35,3 +38,5 @@ endif()
 if(STORESEP_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+storesep_silence_gcc105593()

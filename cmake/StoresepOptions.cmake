@@ -4,6 +4,10 @@ add_library(storesep::compile_options ALIAS storesep_compile_options)
 target_compile_features(storesep_compile_options INTERFACE cxx_std_20)
 target_compile_options(storesep_compile_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
+if(STORESEP_WARNINGS_AS_ERRORS)
+  target_compile_options(storesep_compile_options INTERFACE -Werror)
+endif()
+
 if(STORESEP_SANITIZE_ADDRESS AND STORESEP_SANITIZE_THREAD)
   message(FATAL_ERROR "STORESEP_SANITIZE_ADDRESS and STORESEP_SANITIZE_THREAD cannot be combined")
 endif()

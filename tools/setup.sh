@@ -3,6 +3,7 @@
 # what is installed, CMake rebuilds only what changed).
 #   tools/setup.sh            install, configure and build into build/
 #   BUILD_DIR=dir tools/setup.sh
+#   STORESEP_WERROR=1 tools/setup.sh   warnings are errors (what CI runs, .ci/run)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -25,5 +26,7 @@ if ((${#missing[@]})); then
 fi
 
 build_dir=${BUILD_DIR:-build}
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo
+warnings_as_errors=OFF
+[ "${STORESEP_WERROR:-0}" = 1 ] && warnings_as_errors=ON
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTORESEP_WARNINGS_AS_ERRORS="$warnings_as_errors"
 cmake --build "$build_dir" -j2
