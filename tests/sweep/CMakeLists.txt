@@ -14,6 +14,12 @@ storesep_add_test(NAME sweep_monte_carlo_test
   LIBS storesep::sweep
   LABELS verification)
 
+# Pinned Philox words, stream keys, uniform draws and mapped dispersions (exact values).
+storesep_add_test(NAME sweep_random_streams_test
+  SOURCES random_streams_test.cpp
+  LIBS storesep::sweep storesep::random123
+  LABELS unit)
+
 storesep_add_test(NAME sweep_executor_test
   SOURCES executor_test.cpp free_fall_run.cpp
   LIBS storesep::sweep
