@@ -1,10 +1,14 @@
-// Sweep designs: grid order, zip pairing, Latin hypercube strata, Sobol net property.
+// Sweep designs: grid order, zip pairing, Latin hypercube strata, Sobol net property and the
+// stored Sobol sequence.
 
+#include <cstdint>
 #include <set>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
 #include "sweep/designs.hpp"
+#include "sweep/hashing.hpp"
 #include "sweep/sobol.hpp"
 
 namespace storesep::sweep {
@@ -94,6 +98,44 @@ TEST(Designs, SobolPointsAreANet) {
   EXPECT_EQ(points[1][1], 0.5);
   EXPECT_EQ(points[2][1], 0.25);
   EXPECT_EQ(points[3][1], 0.75);
+}
+
+// Designs already run and stored must be reproduced exactly: the first 4,096 points in 10
+// dimensions, hashed bit for bit, and a few of them written out, as the hand-written Joe-Kuo
+// generator that preceded boost::random::sobol_engine produced them.
+TEST(Designs, SobolPointsAreTheStoredSequence) {
+  const auto points = SobolPoints(4096, 10);
+  std::uint64_t hash = kFnvOffset;
+  for (const auto& point : points) {
+    for (double x : point) hash = HashDouble(x, hash);
+  }
+  EXPECT_EQ(HexOf(hash), "f3dd74d19947c515");
+  const std::vector<double> origin(10, 0.0), half(10, 0.5);
+  EXPECT_EQ(points[0], origin);
+  EXPECT_EQ(points[1], half);
+  EXPECT_EQ(points[5], (std::vector<double>{0x1.cp-1, 0x1.cp-1, 0x1p-3, 0x1.8p-2, 0x1.cp-1, 0x1.4p-1, 0x1.cp-1, 0x1.8p-2,
+                                            0x1.8p-2, 0x1p-3}));
+  EXPECT_EQ(points[100], (std::vector<double>{0x1.a8p-2, 0x1.08p-2, 0x1.8cp-1, 0x1.74p-1, 0x1.c4p-1, 0x1.7cp-1, 0x1.8p-6,
+                                              0x1.e8p-2, 0x1.44p-1, 0x1.64p-1}));
+  EXPECT_EQ(points[4095], (std::vector<double>{0x1p-12, 0x1.e1ep-1, 0x1.564p-2, 0x1.cdap-1, 0x1.e16p-1, 0x1.43p-4, 0x1.e62p-1,
+                                               0x1.904p-2, 0x1.888p-3, 0x1.f88p-3}));
+}
+
+// Thousands of dimensions (Boost's Joe-Kuo table has 3,667): each one alone is a (0, m, 1)-net,
+// its first 2^m points one in each cell of width 2^-m, starting 0, 1/2.
+TEST(Designs, SobolPointsReachThousandsOfDimensions) {
+  ASSERT_GE(kSobolMaxDimensions, std::size_t{3000});
+  const std::size_t n = 32;
+  const auto points = SobolPoints(n, kSobolMaxDimensions);
+  ASSERT_EQ(points.size(), n);
+  for (std::size_t d = 0; d < kSobolMaxDimensions; ++d) {
+    ASSERT_EQ(points[0][d], 0.0) << "dimension " << d;
+    ASSERT_EQ(points[1][d], 0.5) << "dimension " << d;
+    std::vector<int> hits(n, 0);
+    for (const auto& p : points) ++hits[static_cast<std::size_t>(p[d] * static_cast<double>(n))];
+    for (int h : hits) ASSERT_EQ(h, 1) << "dimension " << d;
+  }
+  EXPECT_THROW(SobolPoints(n, kSobolMaxDimensions + 1), std::invalid_argument);
 }
 
 }  // namespace
