@@ -9,6 +9,7 @@
 #include <boost/math/special_functions/ellint_2.hpp>
 #include <boost/math/special_functions/jacobi_zeta.hpp>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -152,6 +153,53 @@ TEST(EllipticNearUnitModulus, AgreesWithBoostAtModerateModulus) {
                   boost::math::ellint_1(k) * boost::math::jacobi_zeta(k, phi), 1e-12);
     }
   }
+}
+
+// K Z against Boost.Math's ellint_1 / ellint_2 as k -> 1, at moduli k = 1 - 2^-n that are exact in
+// double (so Boost's 1 - k^2 loses at most 2^-n of itself): the product keeps growing like ln(4/k').
+TEST(EllipticNearUnitModulus, KTimesJacobiZetaAgreesWithBoostAsTheModulusTendsToOne) {
+  for (int n : {8, 16, 24, 32, 40}) {
+    const double one_minus_k = std::ldexp(1.0, -n);
+    const double k = 1.0 - one_minus_k;
+    const double kp = std::sqrt(one_minus_k * (2.0 - one_minus_k));
+    for (double phi : {0.3, 1.0, 1.4}) {
+      const double reference = boost::math::ellint_1(k) * boost::math::ellint_2(k, phi) -
+                               boost::math::ellint_2(k) * boost::math::ellint_1(k, phi);
+      EXPECT_NEAR(KTimesJacobiZetaFromComplement(std::sin(phi), std::cos(phi), kp), reference, 1e-13 * reference)
+          << "k = 1 - 2^-" << n << ", phi " << phi;
+    }
+  }
+}
+
+// K Z is not finite as k -> 1: it follows sin phi ln(4/k') - artanh(sin phi) down to the smallest
+// k' the functions accept. The combination eq I-38 relies on, K sin phi - K Z, tends to
+// artanh(sin phi) within a few rounding errors of K (the cancellation of two terms of size K),
+// also for phi within 1e-9 of pi/2 (given by its cosine), where 1 - k^2 sin^2 phi would round to 0.
+TEST(EllipticNearUnitModulus, KTimesJacobiZetaGrowsLikeTheLogarithmAndItsDifferenceFromKSinPhiStaysFinite) {
+  struct Angle {
+    double sin_phi, cos_phi;
+  };
+  std::vector<Angle> angles;
+  for (double phi : {0.3, 1.0, 1.4, 1.5}) angles.push_back({std::sin(phi), std::cos(phi)});
+  const Angle near_right_angle{1.0, 1e-9};  // sin phi = sqrt(1 - 1e-18) rounds to 1
+  const double smallest_k_prime = std::sqrt(std::numeric_limits<double>::min());
+  for (double kp : {1e-8, 1e-12, 1e-50, 1e-100, smallest_k_prime}) {
+    const double l = std::log(4.0 / kp);
+    const double k = EllipticKFromComplement(kp);
+    const double tolerance = 8.0 * std::numeric_limits<double>::epsilon() * k;
+    std::vector<Angle> checked = angles;
+    // The k = 1 limit holds at this angle only once k' << cos phi.
+    if (kp <= 1e-50) checked.push_back(near_right_angle);
+    for (const Angle& a : checked) {
+      const double artanh_sin_phi = std::log((1.0 + a.sin_phi) / a.cos_phi);  // F(phi, 1)
+      const double kz = KTimesJacobiZetaFromComplement(a.sin_phi, a.cos_phi, kp);
+      EXPECT_NEAR(kz, a.sin_phi * l - artanh_sin_phi, tolerance) << "k' " << kp << ", cos phi " << a.cos_phi;
+      EXPECT_NEAR(k * a.sin_phi - kz, artanh_sin_phi, tolerance) << "k' " << kp << ", cos phi " << a.cos_phi;
+    }
+  }
+  // The values the header quotes, at phi = 1 rad.
+  EXPECT_NEAR(KTimesJacobiZetaFromComplement(std::sin(1.0), std::cos(1.0), 1e-2), 3.8154, 1e-4);
+  EXPECT_NEAR(KTimesJacobiZetaFromComplement(std::sin(1.0), std::cos(1.0), 1e-8), 15.4408, 1e-4);
 }
 
 TEST(EllipticNearUnitModulus, CompleteIntegralsFollowTheLogarithmicAsymptote) {
