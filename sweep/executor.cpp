@@ -2,12 +2,13 @@
 
 #include <atomic>
 #include <exception>
+#include <memory>
 #include <stdexcept>
+#include <string>
 #include <thread>
 
 #include <tbb/concurrent_queue.h>
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -21,6 +22,7 @@ struct QueueItem {
   bool end = false;
   RunOutcome outcome;
 };
+using OutcomeQueue = tbb::concurrent_bounded_queue<QueueItem>;
 
 trajectory::TrajectoryResult RunGuarded(const RunFunction& run, const config::Configuration& configuration,
                                         const flow::AirframeFlow& flow) {
@@ -35,114 +37,162 @@ trajectory::TrajectoryResult RunGuarded(const RunFunction& run, const config::Co
   }
 }
 
+// Runs one call on the sink unless an earlier one failed; the first failure is kept for the caller.
+template <typename SinkCall>
+void CallSink(std::exception_ptr& sink_error, SinkCall&& call) {
+  if (sink_error) return;
+  try {
+    call();
+  } catch (...) {
+    sink_error = std::current_exception();
+  }
+}
+
+// The writer thread: hands outcomes to the sink in completion order until the end marker, flushing
+// it whenever the queue runs dry and once at the end. After a sink failure the queue is still
+// drained so that producers never block forever.
+void WriteOutcomes(OutcomeQueue& queue, RunSink& sink, ProgressMeter* progress, ExecutionSummary& summary,
+                   std::exception_ptr& sink_error) {
+  QueueItem item;
+  while (true) {
+    if (!queue.try_pop(item)) {
+      CallSink(sink_error, [&] { sink.Flush(false); });
+      queue.pop(item);
+    }
+    if (item.end) break;
+    CallSink(sink_error, [&] {
+      sink.Accept(item.outcome);
+      ++summary.recorded;
+      const bool failed = IsFailure(item.outcome.result.status);
+      if (failed) ++summary.failed;
+      if (progress) progress->RunFinished(failed);
+    });
+  }
+  CallSink(sink_error, [&] { sink.Flush(true); });
+}
+
+// A group's AirframeFlow, or the result every run of the group records because it could not be built.
+struct GroupFlow {
+  std::shared_ptr<const flow::AirframeFlow> flow;
+  std::optional<trajectory::TrajectoryResult> build_failure;
+};
+
+GroupFlow BuildGroupFlow(const StudyPlan& plan, const FlowGroup& group, std::uint64_t representative_run_id,
+                         const FlowBuilder& build_flow, WingSolutionCache& wing_solutions) {
+  // Any valid run of the group describes the same airframe, Mach, alpha and store.
+  const MaterializedRun representative = MaterializeRun(plan, plan.runs[representative_run_id]);
+  GroupFlow out;
+  try {
+    if (!representative.configuration) throw std::invalid_argument(representative.error);
+    out.flow = wing_solutions.Build(group.wing_solution_key, *representative.configuration, build_flow);
+  } catch (const std::invalid_argument& error) {
+    out.build_failure = FailedResult(TrajectoryStatus::kInvalidInput, std::string("AirframeFlow: ") + error.what());
+  } catch (const std::exception& error) {
+    out.build_failure = FailedResult(TrajectoryStatus::kInternalError, std::string("AirframeFlow: ") + error.what());
+  }
+  return out;
+}
+
+// What the worker tasks of one ExecuteRuns call share: the plan, the outcome queue, the run budget
+// of options.max_runs, the flow-build count, the wing solutions and each thread's run function.
+class StudyExecution {
+ public:
+  StudyExecution(const StudyPlan& plan, const std::vector<bool>& done, const RunFunctionFactory& make_run,
+                 const FlowBuilder& build_flow, const ExecutorOptions& options, OutcomeQueue& queue)
+      : plan_(plan),
+        done_(done),
+        build_flow_(build_flow),
+        options_(options),
+        queue_(queue),
+        run_functions_([&make_run] { return make_run(); }) {}
+
+  // Invalid runs are recorded as such without building anything.
+  void RecordInvalidRuns() {
+    for (const PlannedRun& run : plan_.runs) {
+      if (!run.valid && !IsDone(run.run_id) && Claim()) Emit(run.run_id, FailedResult(TrajectoryStatus::kInvalidInput, run.error));
+    }
+  }
+
+  // Builds the group's flow once, runs its pending runs in parallel, then lets the flow go, so
+  // memory stays bounded by the groups in flight.
+  void RunGroup(const FlowGroup& group) {
+    std::vector<std::uint64_t> pending_ids;
+    for (std::uint64_t id : group.runs) {
+      if (!IsDone(id)) pending_ids.push_back(id);
+    }
+    if (pending_ids.empty()) return;
+    const GroupFlow group_flow = BuildGroupFlow(plan_, group, pending_ids.front(), build_flow_, wing_solutions_);
+    ++flows_built_;
+    tbb::parallel_for(std::size_t{0}, pending_ids.size(), [&](std::size_t k) {
+      const std::uint64_t id = pending_ids[k];
+      if (!Claim()) return;
+      if (group_flow.build_failure) {
+        Emit(id, *group_flow.build_failure);
+        return;
+      }
+      const MaterializedRun materialized = MaterializeRun(plan_, plan_.runs[id]);
+      if (!materialized.configuration) {
+        Emit(id, FailedResult(TrajectoryStatus::kInvalidInput, materialized.error));
+        return;
+      }
+      Emit(id, RunGuarded(run_functions_.local(), *materialized.configuration, *group_flow.flow));
+    });
+  }
+
+  void RunAllGroups() {
+    tbb::parallel_for(std::size_t{0}, plan_.flows.size(), [&](std::size_t g) { RunGroup(plan_.flows[g]); });
+  }
+
+  std::size_t FlowsBuilt() const { return flows_built_.load(); }
+  std::size_t WingSolutionsBuilt() const { return wing_solutions_.SolutionsBuilt(); }
+
+ private:
+  bool IsDone(std::uint64_t run_id) const { return !done_.empty() && done_[run_id]; }
+  bool Claim() { return !options_.max_runs || started_.fetch_add(1) < *options_.max_runs; }
+  void Emit(std::uint64_t run_id, trajectory::TrajectoryResult result) {
+    queue_.push(QueueItem{false, RunOutcome{run_id, std::move(result)}});
+  }
+
+  const StudyPlan& plan_;
+  const std::vector<bool>& done_;
+  const FlowBuilder& build_flow_;
+  const ExecutorOptions& options_;
+  OutcomeQueue& queue_;
+  tbb::enumerable_thread_specific<RunFunction> run_functions_;
+  WingSolutionCache wing_solutions_;
+  std::atomic<std::size_t> started_{0};
+  std::atomic<std::size_t> flows_built_{0};
+};
+
 }  // namespace
 
 ExecutionSummary ExecuteRuns(const StudyPlan& plan, const std::vector<bool>& done, const RunFunctionFactory& make_run,
                              const FlowBuilder& build_flow, RunSink& sink, const ExecutorOptions& options) {
   const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
-  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
-  const auto is_done = [&](std::uint64_t run_id) { return !done.empty() && done[run_id]; };
-
-  tbb::concurrent_bounded_queue<QueueItem> queue;
+  OutcomeQueue queue;
   queue.set_capacity(static_cast<std::ptrdiff_t>(options.queue_capacity ? options.queue_capacity : 8 * threads));
+  StudyExecution execution(plan, done, make_run, build_flow, options, queue);
   ExecutionSummary summary;
   std::exception_ptr sink_error;
-  std::thread writer([&] {
-    QueueItem item;
-    while (true) {
-      if (!queue.try_pop(item)) {
-        if (!sink_error) {
-          try {
-            sink.Flush(false);
-          } catch (...) {
-            sink_error = std::current_exception();
-          }
-        }
-        queue.pop(item);
-      }
-      if (item.end) break;
-      // After a sink failure the queue is still drained so that producers never block forever.
-      if (sink_error) continue;
-      try {
-        sink.Accept(item.outcome);
-        ++summary.recorded;
-        const bool failed = IsFailure(item.outcome.result.status);
-        if (failed) ++summary.failed;
-        if (options.progress) options.progress->RunFinished(failed);
-      } catch (...) {
-        sink_error = std::current_exception();
-      }
-    }
-    if (!sink_error) {
-      try {
-        sink.Flush(true);
-      } catch (...) {
-        sink_error = std::current_exception();
-      }
-    }
-  });
-
-  std::atomic<std::size_t> started{0};
-  std::atomic<std::size_t> flows_built{0};
-  WingSolutionCache wing_solutions;
-  const auto claim = [&] { return !options.max_runs || started.fetch_add(1) < *options.max_runs; };
-  const auto emit = [&](std::uint64_t run_id, trajectory::TrajectoryResult result) {
-    queue.push(QueueItem{false, RunOutcome{run_id, std::move(result)}});
-  };
-
-  try {
-    for (const PlannedRun& run : plan.runs) {
-      if (!run.valid && !is_done(run.run_id) && claim()) emit(run.run_id, FailedResult(TrajectoryStatus::kInvalidInput, run.error));
-    }
-    tbb::enumerable_thread_specific<RunFunction> run_functions([&] { return make_run(); });
-    tbb::parallel_for(std::size_t{0}, plan.flows.size(), [&](std::size_t g) {
-      const FlowGroup& group = plan.flows[g];
-      std::vector<std::uint64_t> pending_ids;
-      for (std::uint64_t id : group.runs) {
-        if (!is_done(id)) pending_ids.push_back(id);
-      }
-      if (pending_ids.empty()) return;
-      std::shared_ptr<const flow::AirframeFlow> flow;
-      std::optional<trajectory::TrajectoryResult> build_failure;
-      {
-        // Any valid run of the group describes the same airframe, Mach, alpha and store.
-        const MaterializedRun first = MaterializeRun(plan, plan.runs[pending_ids.front()]);
-        ++flows_built;
-        try {
-          if (!first.configuration) throw std::invalid_argument(first.error);
-          flow = wing_solutions.Build(group.wing_solution_key, *first.configuration, build_flow);
-        } catch (const std::invalid_argument& error) {
-          build_failure = FailedResult(TrajectoryStatus::kInvalidInput, std::string("AirframeFlow: ") + error.what());
-        } catch (const std::exception& error) {
-          build_failure = FailedResult(TrajectoryStatus::kInternalError, std::string("AirframeFlow: ") + error.what());
-        }
-      }
-      tbb::parallel_for(std::size_t{0}, pending_ids.size(), [&](std::size_t k) {
-        const std::uint64_t id = pending_ids[k];
-        if (!claim()) return;
-        if (build_failure) {
-          emit(id, *build_failure);
-          return;
-        }
-        const MaterializedRun materialized = MaterializeRun(plan, plan.runs[id]);
-        if (!materialized.configuration) {
-          emit(id, FailedResult(TrajectoryStatus::kInvalidInput, materialized.error));
-          return;
-        }
-        emit(id, RunGuarded(run_functions.local(), *materialized.configuration, *flow));
-      });
-      // `flow` goes out of scope here: memory stays bounded by the groups in flight.
-    });
-  } catch (...) {
+  std::thread writer([&] { WriteOutcomes(queue, sink, options.progress, summary, sink_error); });
+  const auto stop_writer = [&] {
     queue.push(QueueItem{true, {}});
     writer.join();
+  };
+  try {
+    execution.RecordInvalidRuns();
+    // The study's own arena: its thread count stays local (tbb::global_control would change it for
+    // the whole process, including other studies and the caller's own TBB work).
+    tbb::task_arena arena(threads);
+    arena.execute([&] { execution.RunAllGroups(); });
+  } catch (...) {
+    stop_writer();
     throw;
   }
-  queue.push(QueueItem{true, {}});
-  writer.join();
+  stop_writer();
   if (sink_error) std::rethrow_exception(sink_error);
-  summary.flows_built = flows_built.load();
-  summary.wing_solutions_built = wing_solutions.SolutionsBuilt();
+  summary.flows_built = execution.FlowsBuilt();
+  summary.wing_solutions_built = execution.WingSolutionsBuilt();
   return summary;
 }
 

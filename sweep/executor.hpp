@@ -1,8 +1,9 @@
 #pragma once
 // Runs a plan: groups of runs sharing an AirframeFlow, each flow built exactly once and released
-// when its group is done, runs spread over a TBB task pool with one run function (and workspace)
-// per worker thread, outcomes pushed through a bounded queue to a single writer thread that feeds
-// a RunSink. A run that fails is recorded with its status and message; nothing stops the study.
+// when its group is done, runs spread over the study's own tbb::task_arena (so its thread count
+// changes nothing else in the process) with one run function (and workspace) per worker thread,
+// outcomes pushed through a bounded queue to a single writer thread that feeds a RunSink. A run
+// that fails is recorded with its status and message; nothing stops the study.
 //
 // Thread safety: ExecuteRuns is not reentrant for one sink; the run functions it creates are each
 // used by one thread at a time; the sink is called from the writer thread only.
@@ -40,7 +41,9 @@ class RunSink {
 };
 
 struct ExecutorOptions {
-  int threads = 0;                  ///< 0: all cores (tbb::global_control otherwise)
+  /// Concurrency of the study's tbb::task_arena (0: all cores); process-wide TBB settings and
+  /// other arenas are left alone.
+  int threads = 0;
   std::size_t queue_capacity = 0;   ///< 0: 8 per thread
   /// Stop after starting this many runs (the rest stay undone), to test interruption and resume.
   std::optional<std::size_t> max_runs;

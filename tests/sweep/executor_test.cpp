@@ -1,11 +1,13 @@
 // The executor and the study runner with the closed-form free-fall stand-in trajectory: one
 // AirframeFlow build per cache key, identical files on 1 and 2 threads, failures recorded without
-// stopping, and a resumed study equal to an uninterrupted one.
+// stopping, a resumed study equal to an uninterrupted one, and a thread count local to the study.
 
 #include <atomic>
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include "engine/common/units.hpp"
 #include "tests/sweep/free_fall_run.hpp"
@@ -99,6 +101,31 @@ TEST(Executor, BuildsEachAirframeFlowOnceAndGivesTheSameFileOnOneAndTwoThreads) 
   }
   const auto status = ReadStrings(folder / "one.h5", "runs/status");
   EXPECT_EQ(std::count(status.begin(), status.end(), "reached_end_time"), 200);
+}
+
+// The thread count is the study's own: its runs see an arena of that concurrency, and the
+// process-wide TBB limit (what tbb::global_control would have changed) stays as it was.
+TEST(Executor, RunsInItsOwnArenaAndLeavesTheProcessWideLimitAlone) {
+  const std::size_t process_limit = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  if (process_limit < 2) GTEST_SKIP() << "one hardware thread: a 1-thread study cannot be told apart";
+  const auto folder = ScratchFolder("executor_arena");
+  json document = StudyDocument();
+  document["monte_carlo"]["samples"] = 2;
+  const StudyPlan plan = PlanStudy(SpecOrDie(folder, document));
+  auto arena_concurrency = std::make_shared<std::atomic<int>>(0);
+  auto limit_during_runs = std::make_shared<std::atomic<std::size_t>>(0);
+  StudyOptions options = Options(1, CountingBuilder().Builder());
+  options.make_run = [arena_concurrency, limit_during_runs] {
+    return RunFunction([arena_concurrency, limit_during_runs](const config::Configuration& c, const flow::AirframeFlow& f) {
+      *arena_concurrency = tbb::this_task_arena::max_concurrency();
+      *limit_during_runs = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+      return FreeFallTrajectory(c, f);
+    });
+  };
+  const StudyOutcome outcome = RunStudy(plan, folder / "one.h5", options);
+  EXPECT_EQ(outcome.executed, plan.runs.size());
+  EXPECT_EQ(*arena_concurrency, 1);
+  EXPECT_EQ(*limit_during_runs, process_limit);
 }
 
 TEST(Executor, RecordsFailuresAndGoesOn) {
