@@ -1,10 +1,10 @@
 #include "engine/flow/horseshoe_vortex.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <numbers>
 
+#include "engine/flow/batch_sizes.hpp"
 #include "engine/flow/field_packets.hpp"
 
 namespace storesep::flow {
@@ -196,8 +196,8 @@ Horseshoe HorseshoeSet::operator()(Eigen::Index j) const {
 
 void AddHorseshoeVelocity(const HorseshoeSet& horseshoes, const Eigen::Ref<const Eigen::ArrayXd>& circulation_m2_s,
                           const Vec3Batch& p_field_I, Symmetry symmetry, Vec3Batch& v_field_I) {
-  assert(circulation_m2_s.size() == horseshoes.size());
-  assert(v_field_I.size() == p_field_I.size());
+  RequireEqualSizes("AddHorseshoeVelocity", "circulation_m2_s", circulation_m2_s.size(), "horseshoes", horseshoes.size());
+  RequireEqualSizes("AddHorseshoeVelocity", "v_field_I", v_field_I.size(), "p_field_I", p_field_I.size());
   for (Eigen::Index begin = 0; begin < p_field_I.size(); begin += kPacketSize) {
     const PointPacket p = LoadPointPacket(p_field_I, begin);
     Packet sum_x = Packet::Zero(), sum_y = Packet::Zero(), sum_z = Packet::Zero();
@@ -219,7 +219,7 @@ void AddHorseshoeVelocity(const HorseshoeSet& horseshoes, const Eigen::Ref<const
 
 Eigen::MatrixXd CalcNormalWashMatrix(const HorseshoeSet& horseshoes, const Vec3Batch& p_control_I,
                                      const Vec3Batch& n_control_I, Symmetry symmetry) {
-  assert(n_control_I.size() == p_control_I.size());
+  RequireEqualSizes("CalcNormalWashMatrix", "n_control_I", n_control_I.size(), "p_control_I", p_control_I.size());
   Eigen::MatrixXd matrix(p_control_I.size(), horseshoes.size());
   for (Eigen::Index begin = 0; begin < p_control_I.size(); begin += kPacketSize) {
     const PointPacket p = LoadPointPacket(p_control_I, begin);

@@ -88,14 +88,15 @@ struct HorseshoeSet {
 
 /// Adds to v_field (m/s, frame I) the velocity induced at every field point by every horseshoe j
 /// with circulation circulation_m2_s(j) (m^2/s), and by its right-panel image if asked
-/// (report eq 8, 13, 14). Sizes: circulation = horseshoes.size(), v_field = p_field.size().
-/// Allocation-free; vectorised over field points with Eigen packets.
+/// (report eq 8, 13, 14). Sizes: circulation = horseshoes.size(), v_field = p_field.size()
+/// (std::invalid_argument otherwise). Allocation-free; vectorised over field points with Eigen packets.
 void AddHorseshoeVelocity(const HorseshoeSet& horseshoes, const Eigen::Ref<const Eigen::ArrayXd>& circulation_m2_s,
                           const Vec3Batch& p_field_I, Symmetry symmetry, Vec3Batch& v_field_I);
 
 /// Lattice influence matrix A(i, j) = n_i . v_j(p_i) (1/m): normal wash at control point i
 /// per unit circulation of horseshoe j plus, with kWithRightPanelImage, of its image
-/// (report eq 6-7 left-hand sides times 1/(4 pi V)). n_control holds unit normals in frame I.
+/// (report eq 6-7 left-hand sides times 1/(4 pi V)). n_control holds unit normals in frame I, one
+/// per control point (std::invalid_argument otherwise).
 Eigen::MatrixXd CalcNormalWashMatrix(const HorseshoeSet& horseshoes, const Vec3Batch& p_control_I,
                                      const Vec3Batch& n_control_I, Symmetry symmetry);
 

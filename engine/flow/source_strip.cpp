@@ -1,11 +1,12 @@
 #include "engine/flow/source_strip.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <numbers>
 
 #include <Eigen/Geometry>
+
+#include "engine/flow/batch_sizes.hpp"
 
 namespace storesep::flow {
 namespace {
@@ -129,7 +130,7 @@ Vec3 CalcSourceStripVelocity(const SourceStrip& strip, const Vec3& p_field_I) {
 }
 
 void AddSourceStripVelocity(std::span<const SourceStrip> strips, const Vec3Batch& p_field_I, Vec3Batch& v_field_I) {
-  assert(v_field_I.size() == p_field_I.size());
+  RequireEqualSizes("AddSourceStripVelocity", "v_field_I", v_field_I.size(), "p_field_I", p_field_I.size());
   // Strip-outer order: each strip's geometry is computed once per batch, not once per point.
   for (const SourceStrip& strip : strips) {
     const StripGeometry geometry = GeometryOf(strip);

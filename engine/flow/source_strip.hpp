@@ -72,7 +72,8 @@ double CalcSourceStripPotential(const SourceStrip& strip, const Vec3& p_field_I)
 /// sheet), the mean of the two sides; the edges themselves are log-singular in the in-plane part.
 Vec3 CalcSourceStripVelocity(const SourceStrip& strip, const Vec3& p_field_I);
 
-/// Adds to v_field (m/s) the velocity of every strip at every field point. Allocation-free.
+/// Adds to v_field (m/s) the velocity of every strip at every field point. Throws
+/// std::invalid_argument unless v_field.size() == p_field.size(). Allocation-free.
 void AddSourceStripVelocity(std::span<const SourceStrip> strips, const Vec3Batch& p_field_I, Vec3Batch& v_field_I);
 
 }  // namespace storesep::flow

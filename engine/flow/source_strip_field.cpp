@@ -1,7 +1,6 @@
 #include "engine/flow/source_strip_field.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -9,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include "engine/flow/batch_sizes.hpp"
 #include "engine/flow/field_packets.hpp"
 #include "engine/flow/source_strip_far_field.hpp"
 
@@ -157,7 +157,7 @@ inline void ExactSheetChunk(const Kernel& s, const PointPacket& p, Packet& vx, P
 
 template <bool kUseFarField>
 void SourceStripField::Add(const Vec3Batch& p_I, Vec3Batch& v_I) const {
-  assert(v_I.size() == p_I.size());
+  RequireEqualSizes("SourceStripField", "v_I", v_I.size(), "p_I", p_I.size());
   for (Eigen::Index begin = 0; begin < p_I.size(); begin += kPacketSize) {
     const PointPacket p = LoadPointPacket(p_I, begin);
     Packet sum_x = Packet::Zero(), sum_y = Packet::Zero(), sum_z = Packet::Zero();

@@ -44,9 +44,11 @@ class SourceStripField {
 
   /// Adds to v_I the velocity of every strip at every point p_I: a far-field rule where
   /// |p - c_k| > AcceptanceRadius(k) (of the rule used), the exact sheet (CalcSourceStripVelocity,
-  /// to roundoff) elsewhere. Precondition: v_I.size() == p_I.size(). Allocation-free.
+  /// to roundoff) elsewhere. Throws std::invalid_argument unless v_I.size() == p_I.size().
+  /// Allocation-free.
   void AddVelocity(const Vec3Batch& p_I, Vec3Batch& v_I) const;
-  /// The same with the exact sheet at every point: the reference the far-field path is checked against.
+  /// The same (and the same size check) with the exact sheet at every point: the reference the
+  /// far-field path is checked against.
   void AddExactVelocity(const Vec3Batch& p_I, Vec3Batch& v_I) const;
 
   Eigen::Index size() const { return static_cast<Eigen::Index>(kernels_.size()); }

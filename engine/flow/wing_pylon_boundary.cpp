@@ -1,13 +1,15 @@
 #include "engine/flow/wing_pylon_boundary.hpp"
 
-#include <cassert>
 #include <cmath>
+
+#include "engine/flow/batch_sizes.hpp"
 
 namespace storesep::flow {
 
 BoundaryConditionRhs AssembleBoundaryConditions(const WingPylonLattice& lattice, const MachStretch& stretch,
                                                 const Vec3Batch& external_velocity_I) {
-  assert(external_velocity_I.size() == lattice.size());
+  RequireEqualSizes("AssembleBoundaryConditions", "external_velocity_I", external_velocity_I.size(), "the lattice",
+                    lattice.size());
   const Eigen::Index n = lattice.size();
   const double beta = stretch.Beta();
   BoundaryConditionRhs rhs{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};

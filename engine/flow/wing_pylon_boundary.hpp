@@ -36,7 +36,8 @@ struct BoundaryConditionRhs {
 
 /// Right-hand sides of report eq 6-7 for the lattice at this Mach number, given the externally
 /// induced incompressible velocities u_i' / V at its control points (frame I, same order as the
-/// lattice elements; see the header comment for the formula).
+/// lattice elements, one per element: std::invalid_argument otherwise; see the header comment
+/// for the formula).
 BoundaryConditionRhs AssembleBoundaryConditions(const WingPylonLattice& lattice, const MachStretch& stretch,
                                                 const Vec3Batch& external_velocity_I);
 

@@ -31,3 +31,8 @@ storesep_add_test(NAME flow_source_strip_far_field_test
   SOURCES source_strip_far_field_test.cpp
   LIBS storesep::flow
   LABELS verification)
+# Batch-size checks of the batched kernels (they hold in release builds).
+storesep_add_test(NAME flow_batch_size_checks_test
+  SOURCES batch_size_checks_test.cpp
+  LIBS storesep::flow
+  LABELS unit)
