@@ -107,43 +107,41 @@ flow::AxisymmetricShape ShapeOf(const geometry::BodyProfile& body) {
   return shape;
 }
 
-}  // namespace
-
-SourceDoubletBody::SourceDoubletBody(const geometry::BodyProfile& body, const BodyStations& stations,
-                                     const SourceDoubletParams& params)
-    : stations_(stations) {
-  Build(ShapeOf(body), params);
-}
-
-SourceDoubletBody::SourceDoubletBody(const flow::AxisymmetricShape& shape, const BodyStations& stations,
-                                     const SourceDoubletParams& params)
-    : stations_(stations) {
-  Build(shape, params);
-}
-
-void SourceDoubletBody::Build(const flow::AxisymmetricShape& shape, const SourceDoubletParams& params) {
-  CheckParams(params);
+// The stations must be Gauss panels over this very body (plus the base and separation samples).
+void CheckStationsBelongTo(const flow::AxisymmetricShape& shape, const BodyStations& st) {
   const double length = shape.length_m;
-  const BodyStations& st = stations_;
   if (!(length > 0.0) || !shape.radius_m || !shape.slope || st.node_count % kNodes != 0 || st.node_count == 0 ||
       st.size() != st.node_count + 2 || std::abs(st.length_m - length) > 1e-9 * length) {
     throw std::invalid_argument("SourceDoubletBody: the stations do not belong to this body");
   }
-  const bool open = shape.base == geometry::BaseKind::kOpen && shape.radius_m(length) > 0.0;
-  const double r_base = open ? shape.radius_m(length) : 0.0;
+}
+
+// Where the axial singularities sit, and how the body ends.
+struct SingularityLayout {
+  std::vector<double> xi;      // stations (m), nose to tail
+  double last_spacing = 0.0;   // the spacing the rule gives at the last station (m)
+  bool open = false;           // open base: continued by a cylinder and closed by a wake doublet
+  double r_base = 0.0;         // base radius (m); 0 when closed
+};
+
+// Singularity stations: geometric growth along a pointed nose, then proportional to the radius.
+SingularityLayout PlaceSingularities(const flow::AxisymmetricShape& shape, const SourceDoubletParams& params) {
+  const double length = shape.length_m;
+  SingularityLayout layout;
+  layout.open = shape.base == geometry::BaseKind::kOpen && shape.radius_m(length) > 0.0;
+  layout.r_base = layout.open ? shape.radius_m(length) : 0.0;
   double r_max = 0.0;
   for (int i = 0; i <= 2000; ++i) r_max = std::max(r_max, shape.radius_m(length * i / 2000.0));
 
-  // Singularity stations: geometric growth along a pointed nose, then proportional to the radius.
   const double first = params.first_singularity_fraction * length;
-  const double x_end = open ? length + params.base_extension_radii * r_base : length - first;
+  const double x_end = layout.open ? length + params.base_extension_radii * layout.r_base : length - first;
   const double min_spacing = 1e-4 * std::max(r_max, first);
-  std::vector<double> xi{first};
-  double last_spacing = 0.0;
+  std::vector<double>& xi = layout.xi;
+  xi.push_back(first);
   for (;;) {
     const double x = xi.back();
     const double h = std::max(params.spacing_fraction * ModelRadius(shape, x), min_spacing);
-    last_spacing = h;
+    layout.last_spacing = h;
     if (x + h > x_end) {
       if (x_end - x > 0.5 * h) xi.push_back(x_end);
       break;
@@ -153,14 +151,16 @@ void SourceDoubletBody::Build(const flow::AxisymmetricShape& shape, const Source
       throw std::invalid_argument("SourceDoubletBody: over 3000 singularities; raise spacing_fraction");
     }
   }
-  const Eigen::Index n_sing = static_cast<Eigen::Index>(xi.size());
-  stations_xi_m_ = Eigen::Map<const Eigen::VectorXd>(xi.data(), n_sing);
-  wake_start_m_ = open ? xi.back() + 0.5 * last_spacing : std::numeric_limits<double>::quiet_NaN();
+  return layout;
+}
 
-  // Control points inside each singularity interval (and one interval past the last for an
-  // open base, where the wake doublet starts).
+// Control points inside each singularity interval (and one interval past the last for an open
+// base, where the wake doublet starts).
+std::vector<double> PlaceControlPoints(const flow::AxisymmetricShape& shape, const SingularityLayout& layout,
+                                       int per_interval) {
+  const std::vector<double>& xi = layout.xi;
   std::vector<double> xc;
-  const int m = params.control_points_per_interval;
+  const int m = per_interval;
   const auto add_interval = [&](double lo, double hi) {
     for (int k = 0; k < m; ++k) xc.push_back(lo + (hi - lo) * (k + 0.5) / m);
   };
@@ -170,42 +170,56 @@ void SourceDoubletBody::Build(const flow::AxisymmetricShape& shape, const Source
   // cannot be matched (residuals ~1) and the misfit would spread along the nose.
   const auto blunt = [&](double x_sing, double x_tip) { return ModelRadius(shape, x_sing) > std::abs(x_sing - x_tip); };
   if (blunt(xi.front(), 0.0)) add_interval(0.0, xi.front());
-  for (Eigen::Index i = 0; i + 1 < n_sing; ++i) add_interval(xi[i], xi[i + 1]);
-  if (open) {
-    add_interval(xi.back(), xi.back() + last_spacing);
-  } else if (blunt(xi.back(), length)) {
-    add_interval(xi.back(), length);
+  for (std::size_t i = 0; i + 1 < xi.size(); ++i) add_interval(xi[i], xi[i + 1]);
+  if (layout.open) {
+    add_interval(xi.back(), xi.back() + layout.last_spacing);
+  } else if (blunt(xi.back(), shape.length_m)) {
+    add_interval(xi.back(), shape.length_m);
   }
-  const Eigen::Index n_c = static_cast<Eigen::Index>(xc.size());
-  control_x_m_ = Eigen::Map<const Eigen::VectorXd>(xc.data(), n_c);
+  return xc;
+}
 
-  // Tangency rows on the unit normal (n_x, n_r) = (-R', 1) / sqrt(1 + R'^2).
-  const Eigen::Index n_doublet = n_sing + (open ? 1 : 0);
-  Eigen::MatrixXd a_source(n_c, n_sing), a_doublet(n_c, n_doublet);
-  Eigen::VectorXd n_x(n_c), n_r(n_c);
+// Tangency rows on the unit normal (n_x, n_r) = (-R', 1) / sqrt(1 + R'^2): the normal velocity
+// at each control point per unit strength of each source and each doublet (the wake doublet last).
+struct TangencyRows {
+  Eigen::MatrixXd source, doublet;
+  Eigen::VectorXd n_x, n_r;
+};
+
+TangencyRows CalcTangencyRows(const flow::AxisymmetricShape& shape, const SingularityLayout& layout,
+                              const std::vector<double>& xc, double wake_start_m) {
+  const std::vector<double>& xi = layout.xi;
+  const auto n_sing = static_cast<Eigen::Index>(xi.size());
+  const auto n_c = static_cast<Eigen::Index>(xc.size());
+  const Eigen::Index n_doublet = n_sing + (layout.open ? 1 : 0);
+  TangencyRows rows{Eigen::MatrixXd(n_c, n_sing), Eigen::MatrixXd(n_c, n_doublet), Eigen::VectorXd(n_c),
+                    Eigen::VectorXd(n_c)};
   for (Eigen::Index c = 0; c < n_c; ++c) {
     const double x = xc[c];
     const double r = ModelRadius(shape, x);
     const double slope = ModelSlope(shape, x);
-    n_r(c) = 1.0 / std::hypot(1.0, slope);
-    n_x(c) = -slope * n_r(c);
+    rows.n_r(c) = 1.0 / std::hypot(1.0, slope);
+    rows.n_x(c) = -slope * rows.n_r(c);
     for (Eigen::Index i = 0; i < n_sing; ++i) {
       const AxialRadialVelocity s = PointSourceVelocity(x, r, xi[i]);
       const AxialRadialVelocity d = PointDoubletVelocity(x, r, xi[i]);
-      a_source(c, i) = s.u_x * n_x(c) + s.u_r * n_r(c);
-      a_doublet(c, i) = d.u_x * n_x(c) + d.u_r * n_r(c);
+      rows.source(c, i) = s.u_x * rows.n_x(c) + s.u_r * rows.n_r(c);
+      rows.doublet(c, i) = d.u_x * rows.n_x(c) + d.u_r * rows.n_r(c);
     }
-    if (open) {
-      const AxialRadialVelocity t = SemiInfiniteLineDoubletVelocity(x, r, wake_start_m_);
-      a_doublet(c, n_sing) = t.u_x * n_x(c) + t.u_r * n_r(c);
+    if (layout.open) {
+      const AxialRadialVelocity t = SemiInfiniteLineDoubletVelocity(x, r, wake_start_m);
+      rows.doublet(c, n_sing) = t.u_x * rows.n_x(c) + t.u_r * rows.n_r(c);
     }
   }
+  return rows;
+}
 
-  // Station samples to control points: the 4-point interpolant of the panel that holds the
-  // point; beyond the base the base sample.
-  const Eigen::Index n_st = st.size();
+// Station samples to control points: the 4-point interpolant of the panel that holds the
+// point; beyond the base the base sample.
+Eigen::MatrixXd StationsToControlPoints(const BodyStations& st, const std::vector<double>& xc, double length) {
+  const auto n_c = static_cast<Eigen::Index>(xc.size());
   const Eigen::Index panels = st.node_count / kNodes;
-  Eigen::MatrixXd to_control = Eigen::MatrixXd::Zero(n_c, n_st);
+  Eigen::MatrixXd to_control = Eigen::MatrixXd::Zero(n_c, st.size());
   for (Eigen::Index c = 0; c < n_c; ++c) {
     if (xc[c] >= length) {
       to_control(c, st.BaseIndex()) = 1.0;
@@ -216,44 +230,69 @@ void SourceDoubletBody::Build(const flow::AxisymmetricShape& shape, const Source
     const auto w = LagrangeWeights(st.x_m.data() + p * kNodes, xc[c]);
     for (int j = 0; j < kNodes; ++j) to_control(c, p * kNodes + j) = w[j];
   }
+  return to_control;
+}
 
+// Strengths per station sample (the prefactored solves) and their diagnostics.
+struct SingularityGains {
+  Eigen::MatrixXd source, doublet;
+  double source_condition = 0.0, doublet_condition = 0.0, doublet_residual = 0.0;
+};
+
+SingularityGains FactorGains(const TangencyRows& rows, const Eigen::MatrixXd& to_control, const SingularityLayout& layout,
+                             Eigen::Index base_index) {
+  SingularityGains gains;
   // Sources: A mu = U R' n_r = -U n_x; sum = pi r_base^2 U(base) (0 when closed, III-18).
-  const ConstrainedSolution sources = SumConstrainedLeastSquares(a_source);
-  source_gain_ = sources.gain * (-n_x).asDiagonal() * to_control;
-  if (open) source_gain_.col(st.BaseIndex()) += kPi * r_base * r_base * sources.offset;
-  source_condition_ = sources.condition;
+  const ConstrainedSolution sources = SumConstrainedLeastSquares(rows.source);
+  gains.source = sources.gain * (-rows.n_x).asDiagonal() * to_control;
+  if (layout.open) gains.source.col(base_index) += kPi * layout.r_base * layout.r_base * sources.offset;
+  gains.source_condition = sources.condition;
   // Vertical doublets: A mu = -W n_r (III-27 on the unit normal); horizontal ones are the same.
-  const Pseudoinverse doublets = EquilibratedPseudoinverse(a_doublet);
-  doublet_gain_ = doublets.matrix * (-n_r).asDiagonal() * to_control;
-  doublet_condition_ = doublets.condition;
-  const Eigen::VectorXd unit_mu = doublet_gain_ * Eigen::VectorXd::Ones(n_st);
-  doublet_residual_ = std::sqrt((a_doublet * unit_mu + n_r).squaredNorm() / static_cast<double>(n_c));
+  const Pseudoinverse doublets = EquilibratedPseudoinverse(rows.doublet);
+  gains.doublet = doublets.matrix * (-rows.n_r).asDiagonal() * to_control;
+  gains.doublet_condition = doublets.condition;
+  const Eigen::VectorXd unit_mu = gains.doublet * Eigen::VectorXd::Ones(to_control.cols());
+  gains.doublet_residual =
+      std::sqrt((rows.doublet * unit_mu + rows.n_r).squaredNorm() / static_cast<double>(rows.n_r.size()));
+  return gains;
+}
 
-  // Surface influence at the slender-region nodes.
+// Axial and radial surface velocity at the slender-region nodes per unit strength of each
+// singularity (the wake doublet last).
+struct SurfaceInfluence {
+  Eigen::MatrixXd source_ux, source_ur, doublet_ux, doublet_ur;
+};
+
+SurfaceInfluence CalcSurfaceInfluence(const BodyStations& st, const SingularityLayout& layout, double wake_start_m) {
+  const std::vector<double>& xi = layout.xi;
+  const auto n_sing = static_cast<Eigen::Index>(xi.size());
+  const Eigen::Index n_doublet = n_sing + (layout.open ? 1 : 0);
   const Eigen::Index ns = st.slender_node_count;
-  source_ux_.resize(ns, n_sing);
-  source_ur_.resize(ns, n_sing);
-  doublet_ux_.resize(ns, n_doublet);
-  doublet_ur_.resize(ns, n_doublet);
+  SurfaceInfluence out{Eigen::MatrixXd(ns, n_sing), Eigen::MatrixXd(ns, n_sing), Eigen::MatrixXd(ns, n_doublet),
+                       Eigen::MatrixXd(ns, n_doublet)};
   for (Eigen::Index j = 0; j < ns; ++j) {
     const double x = st.x_m(j), r = st.radius_m(j);
     for (Eigen::Index i = 0; i < n_sing; ++i) {
       const AxialRadialVelocity s = PointSourceVelocity(x, r, xi[i]);
       const AxialRadialVelocity d = PointDoubletVelocity(x, r, xi[i]);
-      source_ux_(j, i) = s.u_x;
-      source_ur_(j, i) = s.u_r;
-      doublet_ux_(j, i) = d.u_x;
-      doublet_ur_(j, i) = d.u_r;
+      out.source_ux(j, i) = s.u_x;
+      out.source_ur(j, i) = s.u_r;
+      out.doublet_ux(j, i) = d.u_x;
+      out.doublet_ur(j, i) = d.u_r;
     }
-    if (open) {
-      const AxialRadialVelocity t = SemiInfiniteLineDoubletVelocity(x, r, wake_start_m_);
-      doublet_ux_(j, n_sing) = t.u_x;
-      doublet_ur_(j, n_sing) = t.u_r;
+    if (layout.open) {
+      const AxialRadialVelocity t = SemiInfiniteLineDoubletVelocity(x, r, wake_start_m);
+      out.doublet_ux(j, n_sing) = t.u_x;
+      out.doublet_ur(j, n_sing) = t.u_r;
     }
   }
+  return out;
+}
 
-  // Panel-interpolant derivative weights (as ComputeLoadDistribution) for the buoyancy term.
-  derivative_weights_.resize(st.node_count, kNodes);
+// Panel-interpolant derivative weights (as ComputeLoadDistribution) for the buoyancy term: row
+// panel + i holds the weights of the panel's 4 samples in the derivative at its node i.
+Eigen::MatrixXd PanelDerivativeWeights(const BodyStations& st) {
+  Eigen::MatrixXd weights(st.node_count, kNodes);
   for (Eigen::Index panel = 0; panel < st.node_count; panel += kNodes) {
     const double* t = st.x_m.data() + panel;
     for (int i = 0; i < kNodes; ++i) {
@@ -270,10 +309,51 @@ void SourceDoubletBody::Build(const flow::AxisymmetricShape& shape, const Source
             if (k != i && k != j) weight *= (t[i] - t[k]) / (t[j] - t[k]);
           }
         }
-        derivative_weights_(panel + i, j) = weight;
+        weights(panel + i, j) = weight;
       }
     }
   }
+  return weights;
+}
+
+}  // namespace
+
+SourceDoubletBody::SourceDoubletBody(const geometry::BodyProfile& body, const BodyStations& stations,
+                                     const SourceDoubletParams& params)
+    : stations_(stations) {
+  Build(ShapeOf(body), params);
+}
+
+SourceDoubletBody::SourceDoubletBody(const flow::AxisymmetricShape& shape, const BodyStations& stations,
+                                     const SourceDoubletParams& params)
+    : stations_(stations) {
+  Build(shape, params);
+}
+
+void SourceDoubletBody::Build(const flow::AxisymmetricShape& shape, const SourceDoubletParams& params) {
+  CheckParams(params);
+  CheckStationsBelongTo(shape, stations_);
+  const SingularityLayout layout = PlaceSingularities(shape, params);
+  stations_xi_m_ = Eigen::Map<const Eigen::VectorXd>(layout.xi.data(), static_cast<Eigen::Index>(layout.xi.size()));
+  wake_start_m_ = layout.open ? layout.xi.back() + 0.5 * layout.last_spacing : std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> xc = PlaceControlPoints(shape, layout, params.control_points_per_interval);
+  control_x_m_ = Eigen::Map<const Eigen::VectorXd>(xc.data(), static_cast<Eigen::Index>(xc.size()));
+
+  const TangencyRows rows = CalcTangencyRows(shape, layout, xc, wake_start_m_);
+  SingularityGains gains = FactorGains(rows, StationsToControlPoints(stations_, xc, shape.length_m), layout,
+                                       stations_.BaseIndex());
+  source_gain_ = std::move(gains.source);
+  doublet_gain_ = std::move(gains.doublet);
+  source_condition_ = gains.source_condition;
+  doublet_condition_ = gains.doublet_condition;
+  doublet_residual_ = gains.doublet_residual;
+
+  SurfaceInfluence influence = CalcSurfaceInfluence(stations_, layout, wake_start_m_);
+  source_ux_ = std::move(influence.source_ux);
+  source_ur_ = std::move(influence.source_ur);
+  doublet_ux_ = std::move(influence.doublet_ux);
+  doublet_ur_ = std::move(influence.doublet_ur);
+  derivative_weights_ = PanelDerivativeWeights(stations_);
 }
 
 SourceDoubletWorkspace SourceDoubletBody::MakeWorkspace() const {
