@@ -45,7 +45,36 @@ TEST(ValidateCommand, PrintsEveryErrorOfAnInvalidFileAndGoesOn) {
   EXPECT_NE(out.str().find(good + ": valid"), std::string::npos);
 }
 
+TEST(ValidateCommand, RecognisesAStudySpecAndSummarisesItAndItsBase) {
+  std::ostringstream out, err;
+  const std::string spec = kSource + "/configs/studies/smoke_study.json";
+  EXPECT_EQ(RunValidate({spec}, out, err), 0);
+  EXPECT_EQ(out.str(), spec + ": valid study spec: grid design, 2 axes (mach, alpha_deg), 4 points x 8 samples = 32 runs; "
+                              "3 dispersions; base " + kSource + "/configs/single_sc_finned.json: US units; Mach 0.4, "
+                              "1524 m, alpha 4 deg; fuselage, wing (1 segment), 1 pylon, 1 store; releases S1\n");
+  EXPECT_EQ(err.str(), "");
+}
+
+TEST(ValidateCommand, StudySpecErrorsNameTheSpecAndPointerNotConfigurationRules) {
+  const std::string base = kSource + "/configs/single_sc_finned.json";
+  const auto bad = WriteTemp("storesep_bad_study.json", R"({"base": {"config": ")" + base + R"("}, "sweeep": {}})");
+  std::ostringstream out, err;
+  EXPECT_EQ(RunValidate({bad.string()}, out, err), 2);
+  EXPECT_EQ(err.str(), bad.string() + ": /sweeep: unknown key (did you mean \"sweep\"?)\n");
+  EXPECT_EQ(out.str(), "");
+}
+
+TEST(ValidateCommand, StudySpecBaseIsCheckedWithTheOverridesApplied) {
+  const std::string base = kSource + "/configs/single_sc_finned.json";
+  const auto bad = WriteTemp("storesep_bad_study_base.json",
+                             R"({"base": {"config": ")" + base + R"(", "overrides": {"/flight/mach": 1.5}}})");
+  std::ostringstream out, err;
+  EXPECT_EQ(RunValidate({bad.string()}, out, err), 2);
+  EXPECT_EQ(err.str(), base + " (base of " + bad.string() + "): /flight/mach = 1.5: must be < 1\n");
+}
+
 TEST(ValidateCommand, ProgramExitStatusSaysValidInvalidOrUsage) {
+  EXPECT_EQ(ExitStatusOf("validate " + kSource + "/configs/studies/smoke_study.json " + kSource + "/configs/ter_sc.json"), 0);
   EXPECT_EQ(ExitStatusOf("validate " + kSource + "/configs/store_alone.json"), 0);
   const auto bad = WriteTemp("storesep_empty.json", "");
   EXPECT_EQ(ExitStatusOf("validate " + bad.string()), 2);
