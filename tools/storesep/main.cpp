@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::vector<std::string> validate_files;
-  CLI::App* validate = app.add_subcommand("validate", "Check configuration files; print a summary or every error");
+  CLI::App* validate = app.add_subcommand("validate", "Check configuration files and study specs; print a summary or every error");
   validate->add_option("files", validate_files, "Configuration JSON files")->required();
 
   CLI::App* survey = app.add_subcommand("survey", "Evaluate the flow field or loads without a trajectory");

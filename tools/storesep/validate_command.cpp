@@ -4,10 +4,12 @@
 #include <sstream>
 
 #include "engine/common/units.hpp"
+#include "engine/config/config_document.hpp"
 #include "engine/config/config_reader.hpp"
 #include "engine/config/json_file.hpp"
 #include "sweep/designs.hpp"
 #include "sweep/study_spec.hpp"
+#include "tools/storesep/exit_codes.hpp"
 
 namespace storesep::cli {
 namespace {
@@ -110,7 +112,7 @@ int RunValidate(const std::vector<std::string>& files, std::ostream& out, std::o
     all_valid = false;
     for (const std::string& error : result.errors) err << error << '\n';
   }
-  return all_valid ? 0 : 2;
+  return all_valid ? kExitOk : kExitInvalidInput;
 }
 
 }  // namespace storesep::cli
