@@ -85,19 +85,6 @@ Handle WriteStrings(hid_t parent, const std::string& name, const std::vector<std
 
 void Attach(hid_t dataset, hid_t scale, unsigned index) { Check(H5DSattach_scale(dataset, scale, index), "attach a dimension scale"); }
 
-void WriteAttributeValue(hid_t object, const std::string& name, const FieldValue& value) {
-  std::visit(
-      [&](const auto& v) {
-        using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, std::uint64_t>) {
-          h5::WriteAttribute(object, name, static_cast<std::int64_t>(v));
-        } else {
-          h5::WriteAttribute(object, name, v);
-        }
-      },
-      value);
-}
-
 /// One column of the per-run table, filled row by row and written once.
 class ColumnBuffer {
  public:
@@ -363,6 +350,19 @@ std::vector<const char*> AllStudyAttributeNames() {
 
 }  // namespace
 
+void WriteFieldAttribute(hid_t object, const std::string& name, const FieldValue& value) {
+  std::visit(
+      [&](const auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, std::uint64_t>) {
+          h5::WriteAttribute(object, name, static_cast<std::int64_t>(v));
+        } else {
+          h5::WriteAttribute(object, name, v);
+        }
+      },
+      value);
+}
+
 std::span<const char* const> StudyRootAttributeNames() {
   static const std::vector<const char*> kNames = AllStudyAttributeNames();
   return kNames;
@@ -394,7 +394,7 @@ void WriteResultsFile(const std::filesystem::path& path, const StudyPlan& plan, 
   WriteInputs(file, plan, scales);
   WriteFlows(file, plan, scales);
   WriteBuildAttributes(file);
-  for (const auto& attribute : kStudyAttributes) WriteAttributeValue(file, attribute.name, attribute.value(plan, info));
+  for (const auto& attribute : kStudyAttributes) WriteFieldAttribute(file, attribute.name, attribute.value(plan, info));
   Check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush " + path.string());
 }
 

@@ -13,6 +13,7 @@
 
 #include "sweep/completion_log.hpp"
 #include "sweep/planner.hpp"
+#include "sweep/result_fields.hpp"
 
 namespace storesep::sweep {
 
@@ -26,6 +27,10 @@ struct ResultsFileInfo {
 
 /// Root attributes every study file carries, in the order they are written (provenance first).
 std::span<const char* const> StudyRootAttributeNames();
+
+/// Writes one result-field value as a scalar attribute (uint64 as int64: HDF5 attributes of h5py's
+/// default integer type).
+void WriteFieldAttribute(hid_t object, const std::string& name, const FieldValue& value);
 
 /// Writes the build's provenance (storesep_version, build_type, instruction_set, build_flags) as
 /// root attributes of `file`: study and single-run files alike.

@@ -23,7 +23,6 @@ def main():
     # fields are checked in the C++ writers, and every table's declarations in the checker.
     run_fields = [row["name"] for row in schema["runs"]]
     all_fields = run_fields + [row["name"] for row in schema["flows"]]
-    names = all_fields
     problems = []
     for consumer in CONSUMERS:
         text = open(os.path.join(ROOT, consumer)).read()
@@ -37,7 +36,7 @@ def main():
                 problems.append(f"{consumer} spells the field {name} (use sweep/result_fields.hpp)")
     for line in problems:
         print("FAIL:", line)
-    print(f"{len(names)} fields, {len(CONSUMERS)} consumers, {len(problems)} problems")
+    print(f"{len(all_fields)} fields, {len(CONSUMERS)} consumers, {len(problems)} problems")
     return 1 if problems else 0
 
 

@@ -28,19 +28,6 @@ Handle WriteVector(hid_t parent, const std::string& name, const std::vector<doub
   return dataset;
 }
 
-void WriteField(hid_t file, const char* name, const sweep::FieldValue& value) {
-  std::visit(
-      [&](const auto& v) {
-        using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, std::uint64_t>) {
-          WriteAttribute(file, name, static_cast<std::int64_t>(v));
-        } else {
-          WriteAttribute(file, name, v);
-        }
-      },
-      value);
-}
-
 // Names of the first single-run files, kept beside the unified ones for the tools that read them.
 void WriteLegacyClearanceAliases(hid_t file, const trajectory::TrajectoryResult& result) {
   const trajectory::ClearanceSummary& c = result.clearance;
@@ -66,7 +53,7 @@ void WriteTrajectoryH5(const trajectory::TrajectoryResult& result, const std::st
     // Every per-run field of a study's /runs that a trajectory result has, under the same name.
     const sweep::ResultRow row = sweep::ResultRowOf(result);
     const auto fields = sweep::TrajectoryResultFields();
-    for (std::size_t f = 0; f < fields.size(); ++f) WriteField(file, fields[f].name, row[f]);
+    for (std::size_t f = 0; f < fields.size(); ++f) sweep::WriteFieldAttribute(file, fields[f].name, row[f]);
     WriteAttribute(file, "config_json", config_text);
     if (result.clearance.evaluated) {
       std::string names;
