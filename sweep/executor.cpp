@@ -10,13 +10,13 @@
 #include <tbb/concurrent_queue.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/info.h>
-#include <tbb/parallel_for.h>
 #include <tbb/task_group.h>
 #include <tbb/task_arena.h>
 
 #include "engine/assembly/critical_mach_check.hpp"
 #include "engine/common/input_error.hpp"
 #include "engine/flow/peak_local_mach.hpp"
+#include "sweep/parallel_loop.hpp"
 
 namespace storesep::sweep {
 namespace {
@@ -28,7 +28,10 @@ struct QueueItem {
   RunOutcome outcome;
   std::optional<FlowOutcome> flow;  // a flow record instead of a run outcome
 };
-using OutcomeQueue = tbb::concurrent_bounded_queue<QueueItem>;
+// Pages from std::allocator, not TBB's default cache_aligned_allocator: that one draws from
+// libtbbmalloc's pools, whose reuse of a page between threads ThreadSanitizer cannot see (README,
+// "Before a release"); malloc's it can. One item per run, so the allocator's speed does not matter.
+using OutcomeQueue = tbb::concurrent_bounded_queue<QueueItem, std::allocator<QueueItem>>;
 
 trajectory::TrajectoryResult RunGuarded(const RunFunction& run, const config::Configuration& configuration,
                                         const flow::AirframeFlow& flow) {
@@ -171,7 +174,7 @@ class StudyExecution {
       flow_outcome.peak_local_mach = 0.0;  // no airframe surface in the flow (a store alone)
     }
     queue_.push(QueueItem{false, {}, flow_outcome});
-    tbb::parallel_for(std::size_t{0}, pending_ids.size(), [&](std::size_t k) {
+    ParallelForIndex(pending_ids.size(), [&](std::size_t k) {
       const std::uint64_t id = pending_ids[k];
       if (!Claim()) return;
       if (group_flow.build_failure) {
@@ -196,7 +199,7 @@ class StudyExecution {
   }
 
   void RunAllGroups() {
-    tbb::parallel_for(std::size_t{0}, plan_.flows.size(), [&](std::size_t g) { RunGroup(g); }, stop_.Context());
+    ParallelForIndex(plan_.flows.size(), [&](std::size_t g) { RunGroup(g); }, stop_.Context());
   }
 
   std::size_t FlowsBuilt() const { return flows_built_.load(); }

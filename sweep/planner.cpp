@@ -9,7 +9,6 @@
 #include <stdexcept>
 
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 
 #include "engine/common/units.hpp"
 #include "engine/config/config_checks.hpp"
@@ -17,6 +16,7 @@
 #include "sweep/designs.hpp"
 #include "sweep/hashing.hpp"
 #include "sweep/monte_carlo.hpp"
+#include "sweep/parallel_loop.hpp"
 #include "sweep/parameters.hpp"
 
 namespace storesep::sweep {
@@ -129,7 +129,7 @@ StudyPlan PlanStudy(const StudySpec& spec, const PlanOptions& options) {
   double end_time = 0.0;
   for (std::size_t first = 0; first < plan.run_count; first += kBlockRuns) {
     const std::size_t count = std::min(kBlockRuns, plan.run_count - first);
-    tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
+    ParallelForIndex(count, [&](std::size_t k) {
       const std::size_t i = first + k;
       keys[k].reset();
       PlannedRun& run = block[k];

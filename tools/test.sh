@@ -35,18 +35,28 @@ if [ "${1:-}" = --sanitize ]; then
     ctest --test-dir "$asan_dir" --output-on-failure -j"$jobs" "$@" || asan_status=$?
 
   # TSan on what runs threads: the TBB executor (sweep_executor_test: 1 vs 2 threads, resume,
-  # failures) and the study estimate. Debian's libtbb is not instrumented; tools/tsan.supp says
-  # what that hides.
-  tsan_tests=(sweep_executor_test sweep_study_estimate_test)
+  # failures), the study estimate and the planner's parallel checks. Debian's libtbb is not
+  # instrumented: the loops annotate the edges storesep relies on (sweep/parallel_loop.hpp), and
+  # tools/tsan_triage.py sets apart the reports inside TBB's own bookkeeping; any other is a finding.
+  tsan_tests=(sweep_executor_test sweep_study_estimate_test sweep_planner_test)
   cmake -S . -B "$tsan_dir" "${common[@]}" -DSTORESEP_SANITIZE_THREAD=ON
   cmake --build "$tsan_dir" -j"$jobs" --target "${tsan_tests[@]}"
   tsan_status=0
+  tsan_logs="$tsan_dir/tsan-logs"
+  rm -rf "$tsan_logs" && mkdir -p "$tsan_logs"
   for test in "${tsan_tests[@]}"; do
-    TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tools/tsan.supp" \
+    TSAN_OPTIONS="halt_on_error=0 exitcode=0 second_deadlock_stack=1 log_path=$PWD/$tsan_logs/$test" \
       "$tsan_dir/tests/sweep/$test" || tsan_status=1
   done
+  shopt -s nullglob
+  tsan_reports=("$tsan_logs"/*)
+  if ((${#tsan_reports[@]})); then
+    /usr/bin/python3 tools/tsan_triage.py "${tsan_reports[@]}" || tsan_status=1
+  else
+    echo "tsan_triage: no report"
+  fi
   echo "sanitize: ASan+UBSan suite $([ $asan_status = 0 ] && echo passed || echo FAILED)," \
-       "TSan executor tests $([ $tsan_status = 0 ] && echo passed || echo FAILED)"
+       "TSan executor and planner tests $([ $tsan_status = 0 ] && echo passed || echo FAILED)"
   [ $asan_status = 0 ] && [ $tsan_status = 0 ]
   exit
 fi

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <math.h>  // lgamma_r
 #include <stdexcept>
 
 #include <boost/math/special_functions/legendre.hpp>
@@ -46,10 +47,18 @@ void AppendProductRule(const Vec3& c, const Vec3& b, const Vec3& e, const Vec3& 
   }
 }
 
+// log Γ(x) without std::lgamma, which writes the global `signgam` (C99, glibc): flows are built on
+// several threads at once, and ThreadSanitizer reported that write as a race. glibc's lgamma_r is
+// the same function with the sign returned instead, so the values are bit for bit std::lgamma's.
+double LogGamma(double x) {
+  int sign = 0;
+  return ::lgamma_r(x, &sign);
+}
+
 // log of sqrt((2k + 1)!! (k + 1)!) / k!, with (2k + 1)!! = (2k + 1)! / (2^k k!).
 double LogDerivativeFactor(int k) {
-  const double log_double_factorial = std::lgamma(2.0 * k + 2.0) - k * std::log(2.0) - std::lgamma(k + 1.0);
-  return 0.5 * (log_double_factorial + std::lgamma(k + 2.0)) - std::lgamma(k + 1.0);
+  const double log_double_factorial = LogGamma(2.0 * k + 2.0) - k * std::log(2.0) - LogGamma(k + 1.0);
+  return 0.5 * (log_double_factorial + LogGamma(k + 2.0)) - LogGamma(k + 1.0);
 }
 
 double Bisect(const std::function<double(double)>& bound, double tolerance) {

@@ -12,3 +12,9 @@ add_test(NAME tools_report_html
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch/report)
 set_tests_properties(tools_report_html PROPERTIES LABELS end_to_end SKIP_RETURN_CODE 77)
 storesep_test_timeout(tools_report_html 400)
+# tools/tsan_triage.py (the TSan step of tools/test.sh --sanitize): which reports are TBB's unseen
+# bookkeeping and which are findings, on reports abridged from a real run.
+add_test(NAME tools_tsan_triage
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_tsan_triage.py ${PROJECT_SOURCE_DIR}/tools/tsan_triage.py)
+set_tests_properties(tools_tsan_triage PROPERTIES LABELS unit)
+storesep_test_timeout(tools_tsan_triage 60)
