@@ -155,64 +155,124 @@ inline void ExactSheetChunk(const Kernel& s, const PointPacket& p, Packet& vx, P
 
 }  // namespace
 
+namespace {
+
+// Points per block of the far-field path: its per-point sums and level lists live on the stack.
+constexpr Eigen::Index kBlockPackets = 8;
+constexpr Eigen::Index kBlockPoints = kBlockPackets * kPacketSize;
+
+// One far-field rule at one packet: sum_g q_g (p - g) / |p - g|^3 over the rule's Gauss points.
+inline void RuleChunk(const double* gx_m, const double* gy_m, const double* gz_m, const double* q, Eigen::Index begin,
+                      Eigen::Index end, const PointPacket& p, Packet& fx, Packet& fy, Packet& fz) {
+  fx.setZero();
+  fy.setZero();
+  fz.setZero();
+  for (Eigen::Index g = begin; g < end; ++g) {
+    const Packet gx = p.x - gx_m[g], gy = p.y - gy_m[g], gz = p.z - gz_m[g];
+    const Packet r2 = gx * gx + gy * gy + gz * gz;
+    const Packet weight = q[g] / (r2 * r2.sqrt());
+    fx += weight * gx;
+    fy += weight * gy;
+    fz += weight * gz;
+  }
+}
+
+// The points `index[0 .. count)` of the block at `block_begin` as one packet; unused lanes repeat
+// the first point (as LoadPointPacket's tail does).
+inline PointPacket GatherPointPacket(const Vec3Batch& p, Eigen::Index block_begin, const int* index, Eigen::Index count) {
+  PointPacket c;
+  c.count = count;
+  for (Eigen::Index k = 0; k < kPacketSize; ++k) {
+    const Eigen::Index i = block_begin + index[k < count ? k : 0];
+    c.x(k) = p.x(i);
+    c.y(k) = p.y(i);
+    c.z(k) = p.z(i);
+  }
+  return c;
+}
+
+}  // namespace
+
 template <bool kUseFarField>
 void SourceStripField::Add(const Vec3Batch& p_I, Vec3Batch& v_I) const {
   RequireEqualSizes("SourceStripField", "v_I", v_I.size(), "p_I", p_I.size());
-  for (Eigen::Index begin = 0; begin < p_I.size(); begin += kPacketSize) {
-    const PointPacket p = LoadPointPacket(p_I, begin);
-    Packet sum_x = Packet::Zero(), sum_y = Packet::Zero(), sum_z = Packet::Zero();
+  // Per block of points, strip by strip: each point takes the cheapest rule whose acceptance radius
+  // it clears (level s.levels: none, the exact sheet), so its velocity does not depend on the rest
+  // of its batch. A packet whose points all take one level is evaluated as loaded; the points of
+  // mixed packets are regrouped by level into packets of their own, so no lane computes a rule it
+  // does not use (the old per-packet loop evaluated every level between a packet's lowest and
+  // highest). Each point's sum over strips runs in strip order with the same lane arithmetic, so
+  // the grouping changes no bit of it.
+  alignas(64) double sum_x[kBlockPoints], sum_y[kBlockPoints], sum_z[kBlockPoints];
+  int level_points[kMaxLevels + 1][kBlockPoints];  // block-local point indices per level
+  Eigen::Index level_count[kMaxLevels + 1];
+  PointPacket packets[kBlockPackets];
+  const auto add_packet = [&](Eigen::Index offset, const Packet& fx, const Packet& fy, const Packet& fz) {
+    Eigen::Map<Packet, Eigen::Aligned64>(sum_x + offset) += fx;
+    Eigen::Map<Packet, Eigen::Aligned64>(sum_y + offset) += fy;
+    Eigen::Map<Packet, Eigen::Aligned64>(sum_z + offset) += fz;
+  };
+  for (Eigen::Index block = 0; block < p_I.size(); block += kBlockPoints) {
+    const Eigen::Index block_size = std::min(kBlockPoints, p_I.size() - block);
+    const Eigen::Index packet_count = (block_size + kPacketSize - 1) / kPacketSize;
+    for (Eigen::Index j = 0; j < packet_count; ++j) packets[j] = LoadPointPacket(p_I, block + j * kPacketSize);
+    std::fill_n(sum_x, kBlockPoints, 0.0);
+    std::fill_n(sum_y, kBlockPoints, 0.0);
+    std::fill_n(sum_z, kBlockPoints, 0.0);
     for (const StripKernel& s : kernels_) {
-      Packet ex, ey, ez;
-      if constexpr (kUseFarField) {
-        if (s.levels > 0) {
-          // Each point takes the cheapest rule whose acceptance radius it clears (level s.levels:
-          // none, the exact sheet), so its velocity does not depend on the other points of its packet.
-          const Packet dx = p.x - s.cx, dy = p.y - s.cy, dz = p.z - s.cz;
-          const Packet d2 = dx * dx + dy * dy + dz * dz;
-          Packet lane_level = Packet::Constant(s.levels);
-          for (int level = s.levels - 1; level >= 0; --level) {
-            lane_level = (d2 > s.acceptance_squared[level]).select(Packet::Constant(level), lane_level);
-          }
-          const int lowest = static_cast<int>(lane_level.minCoeff()), highest = static_cast<int>(lane_level.maxCoeff());
-          for (int level = lowest; level <= std::min(highest, s.levels - 1); ++level) {
-            Packet fx = Packet::Zero(), fy = Packet::Zero(), fz = Packet::Zero();
-            for (Eigen::Index g = s.rule_begin[level]; g < s.rule_end[level]; ++g) {
-              const Packet gx = p.x - rule_x_(g), gy = p.y - rule_y_(g), gz = p.z - rule_z_(g);
-              const Packet r2 = gx * gx + gy * gy + gz * gz;
-              const Packet weight = rule_q_(g) / (r2 * r2.sqrt());
-              fx += weight * gx;
-              fy += weight * gy;
-              fz += weight * gz;
-            }
-            if (lowest == highest) {
-              sum_x += fx;
-              sum_y += fy;
-              sum_z += fz;
-            } else {
-              const auto here = lane_level == static_cast<double>(level);
-              sum_x += here.select(fx, 0.0);
-              sum_y += here.select(fy, 0.0);
-              sum_z += here.select(fz, 0.0);
-            }
-          }
-          if (highest < s.levels) continue;
-          ExactSheetChunk(s, p, ex, ey, ez);
-          const auto exact = lane_level == static_cast<double>(s.levels);
-          sum_x += exact.select(ex, 0.0);
-          sum_y += exact.select(ey, 0.0);
-          sum_z += exact.select(ez, 0.0);
+      Packet fx, fy, fz;
+      const auto evaluate = [&](int level, const PointPacket& p) {
+        if (level < s.levels) {
+          RuleChunk(rule_x_.data(), rule_y_.data(), rule_z_.data(), rule_q_.data(), s.rule_begin[level],
+                    s.rule_end[level], p, fx, fy, fz);
+        } else {
+          ExactSheetChunk(s, p, fx, fy, fz);
+        }
+      };
+      if (!kUseFarField || s.levels == 0) {
+        for (Eigen::Index j = 0; j < packet_count; ++j) {
+          ExactSheetChunk(s, packets[j], fx, fy, fz);
+          add_packet(j * kPacketSize, fx, fy, fz);
+        }
+        continue;
+      }
+      std::fill_n(level_count, s.levels + 1, Eigen::Index{0});
+      for (Eigen::Index j = 0; j < packet_count; ++j) {
+        const PointPacket& p = packets[j];
+        const Packet dx = p.x - s.cx, dy = p.y - s.cy, dz = p.z - s.cz;
+        const Packet d2 = dx * dx + dy * dy + dz * dz;
+        Packet lane_level = Packet::Constant(s.levels);
+        for (int level = s.levels - 1; level >= 0; --level) {
+          lane_level = (d2 > s.acceptance_squared[level]).select(Packet::Constant(level), lane_level);
+        }
+        const auto lanes = lane_level.head(p.count);
+        if (lanes.minCoeff() == lanes.maxCoeff()) {
+          evaluate(static_cast<int>(lane_level(0)), p);
+          add_packet(j * kPacketSize, fx, fy, fz);
           continue;
         }
+        for (Eigen::Index k = 0; k < p.count; ++k) {
+          const auto level = static_cast<int>(lane_level(k));
+          level_points[level][level_count[level]++] = static_cast<int>(j * kPacketSize + k);
+        }
       }
-      ExactSheetChunk(s, p, ex, ey, ez);
-      sum_x += ex;
-      sum_y += ey;
-      sum_z += ez;
+      for (int level = 0; level <= s.levels; ++level) {
+        for (Eigen::Index begin = 0; begin < level_count[level]; begin += kPacketSize) {
+          const int* index = level_points[level] + begin;
+          const Eigen::Index count = std::min(kPacketSize, level_count[level] - begin);
+          evaluate(level, GatherPointPacket(p_I, block, index, count));
+          for (Eigen::Index k = 0; k < count; ++k) {
+            sum_x[index[k]] += fx(k);
+            sum_y[index[k]] += fy(k);
+            sum_z[index[k]] += fz(k);
+          }
+        }
+      }
     }
-    for (Eigen::Index k = 0; k < p.count; ++k) {
-      v_I.x(begin + k) += sum_x(k);
-      v_I.y(begin + k) += sum_y(k);
-      v_I.z(begin + k) += sum_z(k);
+    for (Eigen::Index k = 0; k < block_size; ++k) {
+      v_I.x(block + k) += sum_x[k];
+      v_I.y(block + k) += sum_y[k];
+      v_I.z(block + k) += sum_z[k];
     }
   }
 }

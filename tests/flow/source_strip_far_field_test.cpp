@@ -267,6 +267,37 @@ TEST(SourceStripField, FarFieldPathErrsByAtMostTheToleranceTimesTheStripVelociti
   }
 }
 
+// Each point takes its own rule per strip, so its velocity is the same bit for bit alone, in any
+// batch and at any place in it (the kernel regroups a packet's points by rule level: a point
+// scattered back to the wrong place, or summed with a neighbour's rule, shows here).
+TEST(SourceStripField, FarFieldVelocityOfAPointDoesNotDependOnItsBatch) {
+  Uniform rng(13);
+  std::vector<SourceStrip> strips;
+  for (const SourceStrip& s : Strips()) strips.push_back(Planar(s));
+  for (const SourceStrip& s : Strips()) strips.push_back(RightPanelImage(Planar(s)));
+  const Vec3Batch p = FieldPoints(strips, rng, 40);  // more than one block of 64 points
+  ASSERT_GT(p.size(), 64);
+  const SourceStripField field(strips, {.far_field_relative_tolerance = 1e-5, .far_field_points_per_direction = 4});
+  Vec3Batch v(p.size());
+  field.AddVelocity(p, v);
+  // The same points in reverse order, and each one alone.
+  Vec3Batch p_reversed(p.size()), v_reversed(p.size());
+  for (Eigen::Index i = 0; i < p.size(); ++i) p_reversed.Set(p.size() - 1 - i, p(i));
+  field.AddVelocity(p_reversed, v_reversed);
+  int mixed_levels = 0;
+  for (Eigen::Index i = 0; i < p.size(); ++i) {
+    Vec3Batch one(1), v_one(1);
+    one.Set(0, p(i));
+    field.AddVelocity(one, v_one);
+    EXPECT_EQ(v_one(0), v(i)) << "point " << i;
+    EXPECT_EQ(v_reversed(p.size() - 1 - i), v(i)) << "point " << i;
+    for (Eigen::Index k = 0; k < field.size(); ++k) mixed_levels += (p(i) - field.Center(k)).norm() > field.AcceptanceRadius(k);
+  }
+  // Far and near pairs both occur, so packets mix rule levels and the exact sheet.
+  EXPECT_GT(mixed_levels, 0);
+  EXPECT_LT(mixed_levels, p.size() * field.size());
+}
+
 TEST(SourceStripField, RejectsInvalidOptions) {
   const std::vector<SourceStrip> strips = {Strips()[0]};
   EXPECT_THROW(SourceStripField(strips, {.far_field_relative_tolerance = -1.0}), std::invalid_argument);
