@@ -24,6 +24,7 @@ set(storesep_gcc105593_sources
   storesep_sweep sweep/study_spec.cpp
   flow_analytic_bodies_test tests/flow/analytic_bodies_test.cpp
   flow_reference_bodies_test tests/flow/reference_bodies_test.cpp
+  flow_packet_atan2_test tests/flow/packet_atan2_test.cpp
   flow_airframe_flow_test tests/flow_field/airframe_flow_test.cpp
   flow_wing_pylon_flow_test tests/flow_field/wing_pylon_flow_test.cpp
   flow_wing_pylon_lattice_test tests/flow_field/wing_pylon_lattice_test.cpp

@@ -10,6 +10,7 @@
 
 #include "engine/flow/batch_sizes.hpp"
 #include "engine/flow/field_packets.hpp"
+#include "engine/flow/packet_atan2.hpp"
 #include "engine/flow/source_strip_far_field.hpp"
 
 namespace storesep::flow {
@@ -114,7 +115,7 @@ namespace {
 // ln((r_k + r_k1 + d_k) / (r_k + r_k1 - d_k)); normal part Omega n), times sigma / (4 pi).
 // Omega is the two van Oosterom-Strackee triangles (q0 q1 q2) and (q0 q2 q3) summed as one
 // argument: tan(Omega_i / 2) = -T_i / D_i, so Omega = -2 arg((D_1 + i T_1)(D_2 + i T_2)), one
-// atan2 instead of two. |Omega| < 2 pi off the plane, so the argument is exact but for rounding
+// atan2 instead of two, in vector instructions (packet_atan2.hpp). |Omega| < 2 pi off the plane, so the argument is exact but for rounding
 // right at +-pi (just off the sheet's interior), where the sign of h picks the branch.
 template <typename Kernel>
 inline void ExactSheetChunk(const Kernel& s, const PointPacket& p, Packet& vx, Packet& vy, Packet& vz) {
@@ -145,7 +146,7 @@ inline void ExactSheetChunk(const Kernel& s, const PointPacket& p, Packet& vx, P
   const Packet re = d1 * d2 - t1 * t2;
   const Packet im = d1 * t2 + t1 * d2;
   const Packet height = -(rx[0] * s.nx + ry[0] * s.ny + rz[0] * s.nz);
-  Packet omega = -2.0 * im.binaryExpr(re, [](double a, double b) { return std::atan2(a, b); });
+  Packet omega = -2.0 * PacketAtan2(im, re);
   omega = (omega * height < 0.0).select(omega + (height > 0.0).select(Packet::Constant(kFourPi), -kFourPi), omega);
   omega = (height.abs() > s.on_plane_height).select(omega, 0.0);
   vx = s.strength_over_4pi * (vx + omega * s.nx);

@@ -36,3 +36,8 @@ storesep_add_test(NAME flow_batch_size_checks_test
   SOURCES batch_size_checks_test.cpp
   LIBS storesep::flow
   LABELS unit)
+# The packet atan2 of the source-strip kernel against long-double atan2l.
+storesep_add_test(NAME flow_packet_atan2_test
+  SOURCES packet_atan2_test.cpp
+  LIBS storesep::flow
+  LABELS unit)
