@@ -1,9 +1,10 @@
 #pragma once
 // Incompressible frame I (frames.md): fixed-size packets of field points for the vectorised flow
 // kernels (horseshoe vortices, source strips). Eight points per packet (four SSE2 or two AVX
-// registers per component): Eigen's packet math vectorises sqrt, log, division and select at plain
-// -O2, where GCC's auto-vectoriser would not (errno-setting sqrt, trapping division under select,
-// very-cheap cost model).
+// registers per component): Eigen's packet math vectorises sqrt, log and division at plain -O2,
+// where GCC's auto-vectoriser would not (errno-setting sqrt, trapping division under select,
+// very-cheap cost model). Eigen 3.4's Array::select is not vectorised (it compares and blends one
+// coefficient at a time): the kernels select with SelectGreater below.
 
 #include <algorithm>
 
@@ -15,6 +16,31 @@ namespace storesep::flow {
 
 inline constexpr Eigen::Index kPacketSize = 8;
 using Packet = Eigen::Array<double, kPacketSize, 1>;
+
+/// Lane by lane `a > b ? if_true : if_false` (as (a > b).select(if_true, if_false); a NaN compares
+/// false) in vector compares and blends, on whatever native packet Eigen uses for double.
+inline Packet SelectGreater(const Packet& a, const Packet& b, const Packet& if_true, const Packet& if_false) {
+  using Native = Eigen::internal::packet_traits<double>::type;
+  constexpr Eigen::Index kNative = Eigen::internal::packet_traits<double>::size;
+  static_assert(kPacketSize % kNative == 0);
+  namespace in = Eigen::internal;
+  Packet out;
+  for (Eigen::Index i = 0; i < kPacketSize; i += kNative) {
+    const Native mask = in::pcmp_lt(in::ploadu<Native>(b.data() + i), in::ploadu<Native>(a.data() + i));
+    in::pstoreu(out.data() + i,
+                in::pselect(mask, in::ploadu<Native>(if_true.data() + i), in::ploadu<Native>(if_false.data() + i)));
+  }
+  return out;
+}
+inline Packet SelectGreater(const Packet& a, double b, const Packet& if_true, const Packet& if_false) {
+  return SelectGreater(a, Packet::Constant(b), if_true, if_false);
+}
+inline Packet SelectGreater(const Packet& a, double b, const Packet& if_true, double if_false) {
+  return SelectGreater(a, Packet::Constant(b), if_true, Packet::Constant(if_false));
+}
+inline Packet SelectGreater(double a, const Packet& b, const Packet& if_true, const Packet& if_false) {
+  return SelectGreater(Packet::Constant(a), b, if_true, if_false);
+}
 
 /// Field points of one packet and how many of its lanes are real.
 struct PointPacket {

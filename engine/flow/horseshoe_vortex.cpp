@@ -22,7 +22,7 @@ inline double SelectPositive(double key, double if_positive, double otherwise) {
   return key > 0.0 ? if_positive : otherwise;
 }
 template <typename E>
-inline Packet Sqrt(const Eigen::ArrayBase<E>& a) {
+[[gnu::always_inline]] inline Packet Sqrt(const Eigen::ArrayBase<E>& a) {
   return a.sqrt();
 }
 template <typename E>
@@ -30,7 +30,10 @@ inline Packet Max(const Eigen::ArrayBase<E>& a, double b) {
   return a.max(b);
 }
 inline Packet SelectPositive(const Packet& key, const Packet& if_positive, const Packet& otherwise) {
-  return (key > 0.0).select(if_positive, otherwise);
+  return SelectGreater(key, 0.0, if_positive, otherwise);
+}
+inline Packet SelectPositive(const Packet& key, const Packet& if_positive, double otherwise) {
+  return SelectGreater(key, 0.0, if_positive, otherwise);
 }
 
 // One horseshoe's geometry, hoisted out of the loop over field points.
@@ -54,14 +57,17 @@ LegGeometry MakeLegGeometry(double ax, double ay, double az, double bx, double b
 // Semi-infinite leg from a vertex to x = -inf, field point at d from the vertex, |d| = n:
 // singular law (0, d_z, -d_y) (1 - d_x/n) / h^2, h^2 = d_y^2 + d_z^2. Ahead of the vertex
 // (d_x > 0) 1 - d_x/n cancels, so it is rewritten exactly as h^2 / (n (n + d_x)); behind, the
-// direct form has no cancellation. The core replaces h^2 by sqrt(h^4 + r_c^4).
+// direct form (n - d_x) / n has no cancellation. The core replaces h^2 by sqrt(h^4 + r_c^4). One
+// division for both forms and the core (divisions and square roots bound this kernel); the floor
+// on the denominator keeps 0/0 on a leg's line (r_c = 0) at 0 after the multiplication by d.
+// Always inlined: as a call it kept its packets in memory and took 17 % of a trajectory's time.
 template <typename T>
-inline T TrailingFactor(const T& dx, const T& dy, const T& dz, const T& n, const T& inv_n, double rc4) {
+[[gnu::always_inline]] inline T TrailingFactor(const T& dx, const T& dy, const T& dz, const T& n, double rc4) {
   const T h2 = dy * dy + dz * dz;
-  const T ahead = h2 / (n * (n + dx));
-  const T behind = 1.0 - dx * inv_n;
-  const T q = SelectPositive(dx, ahead, behind);
-  return q / Max(Sqrt(h2 * h2 + rc4), kTinyDenominator);
+  const T core = Max(Sqrt(h2 * h2 + rc4), kTinyDenominator);
+  const T numerator = SelectPositive(dx, h2, n - dx);
+  const T denominator = Max(n * SelectPositive(dx, n + dx, 1.0) * core, kTinyDenominator);
+  return numerator / denominator;
 }
 
 // Velocity per unit circulation times 4 pi (the report's F) of one horseshoe at (px, py, pz).
@@ -71,28 +77,27 @@ inline void HorseshoeF(const LegGeometry& g, const T& px, const T& py, const T& 
   const T r2x = px - g.bx, r2y = py - g.by, r2z = pz - g.bz;
   const T n1 = Sqrt(Max(r1x * r1x + r1y * r1y + r1z * r1z, kTinySquared));
   const T n2 = Sqrt(Max(r2x * r2x + r2y * r2y + r2z * r2z, kTinySquared));
-  const T inv_n1 = 1.0 / n1, inv_n2 = 1.0 / n2;
 
   // Bound leg: (r1 x r2) / |r1 x r2|^2 r0 . (r1/|r1| - r2/|r2|); |r1 x r2|^2 = L^2 h^2 and the
-  // core turns L^2 h^2 into sqrt(|r1 x r2|^4 + L^4 r_c^4).
+  // core turns L^2 h^2 into sqrt(|r1 x r2|^4 + L^4 r_c^4). The projection's two divisions and the
+  // core's are one: (r0.r1 |r2| - r0.r2 |r1|) / (|r1| |r2| core).
   const T cx = r1y * r2z - r1z * r2y;
   const T cy = r1z * r2x - r1x * r2z;
   const T cz = r1x * r2y - r1y * r2x;
   const T c2 = cx * cx + cy * cy + cz * cz;
-  const T projection = (g.r0x * r1x + g.r0y * r1y + g.r0z * r1z) * inv_n1 -
-                       (g.r0x * r2x + g.r0y * r2y + g.r0z * r2z) * inv_n2;
-  const T bound = projection / Max(Sqrt(c2 * c2 + g.l2_squared * g.rc4), kTinyDenominator);
+  const T along1 = g.r0x * r1x + g.r0y * r1y + g.r0z * r1z;
+  const T along2 = g.r0x * r2x + g.r0y * r2y + g.r0z * r2z;
+  const T core = Max(Sqrt(c2 * c2 + g.l2_squared * g.rc4), kTinyDenominator);
+  const T bound = (along1 * n2 - along2 * n1) / Max(n1 * n2 * core, kTinyDenominator);
 
   // Trailing legs: leaving p_end (+) and arriving at p_start (-).
-  const T trail_end = TrailingFactor(r2x, r2y, r2z, n2, inv_n2, g.rc4);
-  const T trail_start = TrailingFactor(r1x, r1y, r1z, n1, inv_n1, g.rc4);
+  const T trail_end = TrailingFactor(r2x, r2y, r2z, n2, g.rc4);
+  const T trail_start = TrailingFactor(r1x, r1y, r1z, n1, g.rc4);
 
   fx = bound * cx;
   fy = bound * cy + trail_end * r2z - trail_start * r1z;
   fz = bound * cz - trail_end * r2y + trail_start * r1y;
 }
-
-
 
 // Per-unit-circulation velocity of horseshoe g and (optionally) its image at one packet.
 // The image of a horseshoe, traversed for symmetric lift, induces v_image(p) = M v(M p) with

@@ -29,18 +29,17 @@ inline Packet PacketAtan2(const Packet& y, const Packet& x) {
   constexpr double kHalfPi = std::numbers::pi / 2.0, kHalfPiTail = 6.123233995736765886130e-17;
   const Packet ax = x.abs(), ay = y.abs();
   const Packet high = ax.max(ay), low = ax.min(ay);
-  const Packet a = (high > 0.0).select(low / high, 0.0);
-  const auto reduced = a > 0.66;
-  const Packet t = reduced.select((a - 1.0) / (a + 1.0), a);
+  const Packet a = SelectGreater(high, 0.0, low / high, 0.0);
+  const Packet t = SelectGreater(a, 0.66, (a - 1.0) / (a + 1.0), a);
   const Packet z = t * t;
   const Packet p = (((kP0 * z + kP1) * z + kP2) * z + kP3) * z + kP4;
   const Packet q = ((((z + kQ0) * z + kQ1) * z + kQ2) * z + kQ3) * z + kQ4;
   const Packet atan_t = t + t * (z * p / q);
   // atan a, then atan(|y| / |x|) = pi/2 - atan a where |y| > |x|, then the quadrant of (x, y).
-  Packet r = reduced.select((0.5 * kHalfPi + atan_t) + 0.5 * kHalfPiTail, atan_t);
-  r = (ay > ax).select((kHalfPi - r) + kHalfPiTail, r);
-  r = (x < 0.0).select((2.0 * kHalfPi - r) + 2.0 * kHalfPiTail, r);
-  return (y < 0.0).select(-r, r);
+  Packet r = SelectGreater(a, 0.66, (0.5 * kHalfPi + atan_t) + 0.5 * kHalfPiTail, atan_t);
+  r = SelectGreater(ay, ax, (kHalfPi - r) + kHalfPiTail, r);
+  r = SelectGreater(0.0, x, (2.0 * kHalfPi - r) + 2.0 * kHalfPiTail, r);
+  return SelectGreater(0.0, y, -r, r);
 }
 
 }  // namespace storesep::flow

@@ -147,8 +147,8 @@ inline void ExactSheetChunk(const Kernel& s, const PointPacket& p, Packet& vx, P
   const Packet im = d1 * t2 + t1 * d2;
   const Packet height = -(rx[0] * s.nx + ry[0] * s.ny + rz[0] * s.nz);
   Packet omega = -2.0 * PacketAtan2(im, re);
-  omega = (omega * height < 0.0).select(omega + (height > 0.0).select(Packet::Constant(kFourPi), -kFourPi), omega);
-  omega = (height.abs() > s.on_plane_height).select(omega, 0.0);
+  omega = SelectGreater(0.0, omega * height, omega + SelectGreater(height, 0.0, Packet::Constant(kFourPi), -kFourPi), omega);
+  omega = SelectGreater(height.abs(), s.on_plane_height, omega, 0.0);
   vx = s.strength_over_4pi * (vx + omega * s.nx);
   vy = s.strength_over_4pi * (vy + omega * s.ny);
   vz = s.strength_over_4pi * (vz + omega * s.nz);
@@ -244,7 +244,7 @@ void SourceStripField::Add(const Vec3Batch& p_I, Vec3Batch& v_I) const {
         const Packet d2 = dx * dx + dy * dy + dz * dz;
         Packet lane_level = Packet::Constant(s.levels);
         for (int level = s.levels - 1; level >= 0; --level) {
-          lane_level = (d2 > s.acceptance_squared[level]).select(Packet::Constant(level), lane_level);
+          lane_level = SelectGreater(d2, s.acceptance_squared[level], Packet::Constant(level), lane_level);
         }
         const auto lanes = lane_level.head(p.count);
         if (lanes.minCoeff() == lanes.maxCoeff()) {
