@@ -28,32 +28,32 @@ constexpr HistoryChannelDefinition kChannels[] = {
     {"q_degps", "deg/s", "pitch rate (body y), nose up", [](const OutputSample& s) { return RadiansToDegrees(s.w_AB_B.y()); }},
     {"r_degps", "deg/s", "yaw rate (body z), nose right", [](const OutputSample& s) { return RadiansToDegrees(s.w_AB_B.z()); }},
     {"alpha_deg", "deg", "store angle of attack of the free stream it sees",
-     [](const OutputSample& s) { return RadiansToDegrees(s.loads->alpha_rad); }},
+     [](const OutputSample& s) { return RadiansToDegrees(s.loads->alpha_rad); }, true},
     {"beta_deg", "deg", "store sideslip, air from the right positive",
-     [](const OutputSample& s) { return RadiansToDegrees(s.loads->beta_rad); }},
+     [](const OutputSample& s) { return RadiansToDegrees(s.loads->beta_rad); }, true},
     {"CN", "1", "normal-force coefficient on S_R, up positive (report eq 68)",
-     [](const OutputSample& s) { return s.loads->total.normal; }},
-    {"CY", "1", "side-force coefficient on S_R", [](const OutputSample& s) { return s.loads->total.side; }},
+     [](const OutputSample& s) { return s.loads->total.normal; }, true},
+    {"CY", "1", "side-force coefficient on S_R", [](const OutputSample& s) { return s.loads->total.side; }, true},
     {"Cm", "1", "pitching-moment coefficient on S_R l_R about the moment center",
-     [](const OutputSample& s) { return s.loads->total.pitch; }},
-    {"Cn", "1", "yawing-moment coefficient", [](const OutputSample& s) { return s.loads->total.yaw; }},
-    {"Cl", "1", "rolling-moment coefficient", [](const OutputSample& s) { return s.loads->total.roll; }},
+     [](const OutputSample& s) { return s.loads->total.pitch; }, true},
+    {"Cn", "1", "yawing-moment coefficient", [](const OutputSample& s) { return s.loads->total.yaw; }, true},
+    {"Cl", "1", "rolling-moment coefficient", [](const OutputSample& s) { return s.loads->total.roll; }, true},
     {"CN_buoyancy", "1", "normal force: buoyancy (report eq 42-45)",
-     [](const OutputSample& s) { return s.loads->body.buoyancy.normal; }},
+     [](const OutputSample& s) { return s.loads->body.buoyancy.normal; }, true},
     {"CN_slender_body", "1", "normal force: slender body (eq 46-49)",
-     [](const OutputSample& s) { return s.loads->body.slender_body.normal; }},
+     [](const OutputSample& s) { return s.loads->body.slender_body.normal; }, true},
     {"CN_crossflow", "1", "normal force: viscous crossflow (eq 51-55)",
-     [](const OutputSample& s) { return s.loads->body.crossflow.normal; }},
+     [](const OutputSample& s) { return s.loads->body.crossflow.normal; }, true},
     {"CN_empennage", "1", "normal force: empennage (report 5.3, App. I)",
-     [](const OutputSample& s) { return s.loads->empennage.normal; }},
-    {"Cm_buoyancy", "1", "pitching moment: buoyancy", [](const OutputSample& s) { return s.loads->body.buoyancy.pitch; }},
+     [](const OutputSample& s) { return s.loads->empennage.normal; }, true},
+    {"Cm_buoyancy", "1", "pitching moment: buoyancy", [](const OutputSample& s) { return s.loads->body.buoyancy.pitch; }, true},
     {"Cm_slender_body", "1", "pitching moment: slender body",
-     [](const OutputSample& s) { return s.loads->body.slender_body.pitch; }},
+     [](const OutputSample& s) { return s.loads->body.slender_body.pitch; }, true},
     {"Cm_crossflow", "1", "pitching moment: viscous crossflow",
-     [](const OutputSample& s) { return s.loads->body.crossflow.pitch; }},
-    {"Cm_empennage", "1", "pitching moment: empennage", [](const OutputSample& s) { return s.loads->empennage.pitch; }},
+     [](const OutputSample& s) { return s.loads->body.crossflow.pitch; }, true},
+    {"Cm_empennage", "1", "pitching moment: empennage", [](const OutputSample& s) { return s.loads->empennage.pitch; }, true},
     {"q_inf_s_Pa", "Pa", "dynamic pressure the store sees (report eq 69)",
-     [](const OutputSample& s) { return s.loads->dynamic_pressure_Pa; }},
+     [](const OutputSample& s) { return s.loads->dynamic_pressure_Pa; }, true},
     {"miss_distance_m", "m", "distance to the nearest counting airframe component (NaN when none counts)",
      [](const OutputSample& s) { return s.clearance.miss_distance_m; }},
     {"nearest_component", "index",
@@ -64,6 +64,14 @@ constexpr HistoryChannelDefinition kChannels[] = {
 }  // namespace
 
 std::span<const HistoryChannelDefinition> HistoryChannelDefinitions() { return kChannels; }
+
+bool AnyHistoryChannelNeedsLoads(std::span<const std::string> names) {
+  for (const std::string& name : names) {
+    const HistoryChannelDefinition* channel = FindHistoryChannel(name);
+    if (!channel || channel->needs_loads) return true;
+  }
+  return false;
+}
 
 const HistoryChannelDefinition* FindHistoryChannel(std::string_view name) {
   for (const auto& channel : kChannels) {

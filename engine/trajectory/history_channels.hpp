@@ -6,6 +6,7 @@
 // the store body frame B; angles in degrees at this edge.
 
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "engine/clearance/clearance_tracker.hpp"
@@ -23,7 +24,7 @@ struct OutputSample {
   double axis_angle_rad = 0.0;  ///< angle between the store axis and its carriage axis (branch-free)
   Vec3 v_cg_A = Vec3::Zero();   ///< CG velocity relative to the aircraft, m/s
   Vec3 w_AB_B = Vec3::Zero();   ///< body rates p, q, r, rad/s
-  const AerodynamicLoads* loads = nullptr;  ///< the loads at this sample (never null when recorded)
+  const AerodynamicLoads* loads = nullptr;  ///< the loads at this sample (null unless the loads channels are recorded)
   clearance::ClearanceSample clearance;     ///< nearest counting component (none: NaN, -1)
 };
 
@@ -32,10 +33,17 @@ struct HistoryChannelDefinition {
   const char* unit;         ///< e.g. "m"; "1" for coefficients, "index" for component indices
   const char* description;  ///< one line for `storesep schema results` and the layout document
   double (*value)(const OutputSample&);
+  /// Reads OutputSample::loads: recorded only with IntegrationOptions::record_loads, which costs
+  /// one load evaluation per output time (the other channels come from the dense output).
+  bool needs_loads = false;
 };
 
 /// Every channel a trajectory records, in recording order.
 std::span<const HistoryChannelDefinition> HistoryChannelDefinitions();
+
+/// Whether a trajectory recording the channels `names` needs IntegrationOptions::record_loads:
+/// some channel reads the loads (an unknown name counts as one, so nothing is left out).
+bool AnyHistoryChannelNeedsLoads(std::span<const std::string> names);
 
 /// The channel named `name`, or null.
 const HistoryChannelDefinition* FindHistoryChannel(std::string_view name);

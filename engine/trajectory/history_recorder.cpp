@@ -8,16 +8,22 @@
 #include "engine/trajectory/history_channels.hpp"
 
 namespace storesep::trajectory {
-HistoryRecorder::HistoryRecorder(const StoreCase& store_case) : case_(store_case) {
+HistoryRecorder::HistoryRecorder(const StoreCase& store_case)
+    : case_(store_case), records_loads_(store_case.integration.record_loads) {
   const Mat3 R = store_case.carriage_state.q_AB.toRotationMatrix();
   p_A_cg_carriage_ = store_case.carriage_state.p_AO_A + R * store_case.mass.p_OC_B();
   carriage_angles_ = dynamics::YawPitchRollFromRotation(R);
   x_A_carriage_ = R.col(0);
   previous_angles_ = carriage_angles_;
-  for (const auto& channel : HistoryChannelDefinitions()) history_.channels.push_back({channel.name, channel.unit, {}});
+  const auto definitions = HistoryChannelDefinitions();
+  for (std::size_t i = 0; i < definitions.size(); ++i) {
+    if (definitions[i].needs_loads && !records_loads_) continue;
+    recorded_.push_back(i);
+    history_.channels.push_back({definitions[i].name, definitions[i].unit, {}});
+  }
 }
 
-void HistoryRecorder::Record(double t_s, const dynamics::RigidBodyState& state, const AerodynamicLoads& loads,
+void HistoryRecorder::Record(double t_s, const dynamics::RigidBodyState& state, const AerodynamicLoads* loads,
                              const clearance::ClearanceSample& clearance) {
   const Mat3 R = state.q_AB.toRotationMatrix();
   // Branch-continuous angles (frames.md, "Attitude histories"): a pitch-over reads as θ past 90°,
@@ -32,12 +38,14 @@ void HistoryRecorder::Record(double t_s, const dynamics::RigidBodyState& state, 
       .axis_angle_rad = std::atan2(R.col(0).cross(x_A_carriage_).norm(), R.col(0).dot(x_A_carriage_)),
       .v_cg_A = state.v_AO_A + R * state.w_AB_B.cross(case_.mass.p_OC_B()),
       .w_AB_B = state.w_AB_B,
-      .loads = &loads,
+      .loads = loads,
       .clearance = clearance,
   };
   history_.t_s.push_back(t_s);
   const auto definitions = HistoryChannelDefinitions();
-  for (std::size_t i = 0; i < definitions.size(); ++i) history_.channels[i].values.push_back(definitions[i].value(sample));
+  for (std::size_t k = 0; k < recorded_.size(); ++k) {
+    history_.channels[k].values.push_back(definitions[recorded_[k]].value(sample));
+  }
   maxima_.max_abs_dtheta_rad = std::max(maxima_.max_abs_dtheta_rad, std::abs(sample.dtheta_rad));
   maxima_.max_abs_dpsi_rad = std::max(maxima_.max_abs_dpsi_rad, std::abs(sample.dpsi_rad));
   maxima_.max_abs_dphi_rad = std::max(maxima_.max_abs_dphi_rad, std::abs(sample.dphi_rad));

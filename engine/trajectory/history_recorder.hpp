@@ -3,6 +3,7 @@
 // (aircraft frame A; angles converted to degrees at this edge, names ending _deg).
 
 #include <cstddef>
+#include <vector>
 
 #include "engine/clearance/clearance_tracker.hpp"
 #include "engine/dynamics/attitude.hpp"
@@ -16,8 +17,11 @@ namespace storesep::trajectory {
 class HistoryRecorder {
  public:
   explicit HistoryRecorder(const StoreCase& store_case);
+  /// Whether Record needs the loads (IntegrationOptions::record_loads).
+  bool RecordsLoads() const { return records_loads_; }
   /// Appends one output time; `clearance` gives the miss distance and nearest component there.
-  void Record(double t_s, const dynamics::RigidBodyState& state, const AerodynamicLoads& loads,
+  /// `loads` may be null unless RecordsLoads().
+  void Record(double t_s, const dynamics::RigidBodyState& state, const AerodynamicLoads* loads,
               const clearance::ClearanceSample& clearance);
   /// Hands the history over (the recorder is empty afterwards).
   TimeHistory Take() { return std::move(history_); }
@@ -26,6 +30,8 @@ class HistoryRecorder {
  private:
 
   const StoreCase& case_;
+  bool records_loads_;
+  std::vector<std::size_t> recorded_;  // indices into HistoryChannelDefinitions(), one per channel
   Vec3 p_A_cg_carriage_;
   dynamics::YawPitchRoll carriage_angles_;
   dynamics::YawPitchRoll previous_angles_;  // of the last sample, branch-continuous

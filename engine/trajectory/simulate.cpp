@@ -303,7 +303,10 @@ class TrajectoryIntegration {
   void Record(double t, const StateArray& x) {
     const dynamics::RigidBodyState s = dynamics::UnpackState(x);
     const clearance::ClearanceSample nearest = tracker_ ? tracker_->Sample(t, PoseOf(s)) : clearance::ClearanceSample{};
-    recorder_.Record(t, s, aerodynamics_.Evaluate(airframe_, s, workspace_.aerodynamics, t), nearest);
+    // The state comes from the dense output; a load evaluation only for the loads channels.
+    if (!recorder_.RecordsLoads()) return recorder_.Record(t, s, nullptr, nearest);
+    const AerodynamicLoads loads = aerodynamics_.Evaluate(airframe_, s, workspace_.aerodynamics, t);
+    recorder_.Record(t, s, &loads, nearest);
   }
 
   /// The foot of `event` stops pushing; when it was the last, the end of the stroke is recorded and

@@ -27,6 +27,11 @@ struct IntegrationOptions {
   double output_interval_s = 0.01;   ///< spacing of the time history's output grid, from t = 0
   double relative_tolerance = 1e-8;  ///< per step, on every state component
   double absolute_tolerance = 1e-10; ///< on the SI state (m, m/s, rad/s, quaternion)
+  /// Record the history channels that read the loads (HistoryChannelDefinition::needs_loads:
+  /// alpha_deg .. q_inf_s_Pa). Each output time then costs one load evaluation of its own (about
+  /// a fifth of a 1-s trajectory's evaluations at the default grid); without them the history has
+  /// only the channels taken from the dense output and the clearance sample, with the same values.
+  bool record_loads = true;
 };
 
 }  // namespace storesep::trajectory

@@ -27,3 +27,10 @@ storesep_add_test(NAME trajectory_manoeuvring_release_test
   SOURCES manoeuvring_release_test.cpp
   LIBS storesep::assembly storesep::trajectory storesep::config nlohmann_json::nlohmann_json
   LABELS verification)
+
+# History without the loads channels (no load evaluation per output time) and the allocation-free
+# load evaluation (a counting malloc).
+storesep_add_test(NAME trajectory_output_sampling_test
+  SOURCES output_sampling_test.cpp
+  LIBS storesep::assembly storesep::trajectory storesep::config nlohmann_json::nlohmann_json
+  LABELS unit)

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/trajectory/history_channels.hpp"
 #include "sweep/designs.hpp"
 #include "sweep/hashing.hpp"
 #include "sweep/planner.hpp"
@@ -76,7 +77,7 @@ int RunPlan(const PlanRequest& request, std::ostream& out, std::ostream& err) {
   }
   const sweep::StudyPlan& plan = *planned;
   std::optional<sweep::StudyEstimate> estimate;
-  if (request.estimate) estimate = sweep::EstimateStudyDuration(plan, CliRunFunction(), sweep::BuildAirframeFlow, request.threads);
+  if (request.estimate) estimate = sweep::EstimateStudyDuration(plan, CliRunFunction(trajectory::AnyHistoryChannelNeedsLoads(plan.spec.outputs.channels)), sweep::BuildAirframeFlow, request.threads);
   if (request.json) {
     nlohmann::json document;
     document["spec"] = spec_file;

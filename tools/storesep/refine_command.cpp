@@ -13,6 +13,7 @@
 #include "analysis/envelope.hpp"
 #include "analysis/refinement.hpp"
 #include "analysis/results_reader.hpp"
+#include "engine/trajectory/history_channels.hpp"
 #include "sweep/output_lock.hpp"
 #include "sweep/study_runner.hpp"
 #include "sweep/study_spec.hpp"
@@ -286,7 +287,7 @@ int RunRefine(const RefineRequest& request, std::ostream& out, std::ostream& err
   };
   sweep::StudyOptions options;
   options.threads = request.threads;
-  options.make_run = CliRunFunction();
+  options.make_run = CliRunFunction(trajectory::AnyHistoryChannelNeedsLoads(plan->spec.outputs.channels));
   options.info = {.run_function = CliRunFunctionName()};
   sweep::StudyOutcome outcome;
   try {

@@ -6,18 +6,21 @@
 #include <string>
 
 #include "engine/assembly/store_case_assembly.hpp"
+#include "engine/trajectory/history_channels.hpp"
 #include "engine/trajectory/simulate.hpp"
 #include "sweep/output_lock.hpp"
 #include "sweep/study_runner.hpp"
 #include "tools/storesep/exit_codes.hpp"
 
 namespace storesep::cli {
-sweep::RunFunctionFactory CliRunFunction() {
+sweep::RunFunctionFactory CliRunFunction(bool record_loads) {
   // The executor asks once per worker thread, so each thread owns its workspace.
-  return [] {
+  return [record_loads] {
     auto workspace = std::make_shared<trajectory::TrajectoryWorkspace>();
-    return sweep::RunFunction([workspace](const config::Configuration& config, const flow::AirframeFlow& flow) {
-      return trajectory::SimulateTrajectory(flow, assembly::MakeStoreCase(config), *workspace);
+    return sweep::RunFunction([workspace, record_loads](const config::Configuration& config, const flow::AirframeFlow& flow) {
+      trajectory::StoreCase store_case = assembly::MakeStoreCase(config);
+      store_case.integration.record_loads = record_loads;
+      return trajectory::SimulateTrajectory(flow, store_case, *workspace);
     });
   };
 }
@@ -62,7 +65,7 @@ int RunSweep(const SweepRequest& request, std::ostream& out, std::ostream& err, 
   const sweep::StudyPlan& plan = *planned;
   sweep::StudyOptions options;
   options.threads = request.threads;
-  options.make_run = CliRunFunction();
+  options.make_run = CliRunFunction(trajectory::AnyHistoryChannelNeedsLoads(plan.spec.outputs.channels));
   options.info = {.run_function = CliRunFunctionName()};
   options.progress = &err;
   options.progress_terminal = err_is_terminal;

@@ -16,8 +16,10 @@ struct SweepRequest {
 };
 
 /// The trajectory the CLI runs: trajectory::SimulateTrajectory with one workspace per worker
-/// thread; the results file names it (run_function).
-sweep::RunFunctionFactory CliRunFunction();
+/// thread; the results file names it (run_function). `record_loads` (IntegrationOptions): whether
+/// the runs' histories need the loads channels; a study that keeps none of them
+/// (trajectory::AnyHistoryChannelNeedsLoads of its channels) saves a load evaluation per output time.
+sweep::RunFunctionFactory CliRunFunction(bool record_loads = true);
 /// The name written to the results file's run_function attribute.
 const char* CliRunFunctionName();
 
