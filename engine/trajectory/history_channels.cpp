@@ -59,6 +59,35 @@ constexpr HistoryChannelDefinition kChannels[] = {
     {"nearest_component", "index",
      "index of that component in the clearance summary's component list (-1 when none counts)",
      [](const OutputSample& s) { return static_cast<double>(s.clearance.nearest_component); }},
+    // The air-mass frame E (frames.md): for flight-test photogrammetry, beside the A channels above.
+    {"dxi_E_m", "m",
+     "CG displacement from its carriage position at release in the air-mass frame E (inertial, at rest in the "
+     "undisturbed air; origin and axes those of the aircraft frame at release, t = 0), forward: includes the aircraft's "
+     "travel V t",
+     [](const OutputSample& s) { return s.dp_cg_E.x(); }},
+    {"deta_E_m", "m", "CG displacement in E, right", [](const OutputSample& s) { return s.dp_cg_E.y(); }},
+    {"dzeta_E_m", "m",
+     "CG displacement in E, down along the aircraft's release ζ axis (pitched α + γ from the vertical)",
+     [](const OutputSample& s) { return s.dp_cg_E.z(); }},
+    {"vxi_E_mps", "m/s", "CG velocity in E (relative to the undisturbed air), forward",
+     [](const OutputSample& s) { return s.v_cg_E.x(); }},
+    {"veta_E_mps", "m/s", "CG velocity in E, right", [](const OutputSample& s) { return s.v_cg_E.y(); }},
+    {"vzeta_E_mps", "m/s", "CG velocity in E, down", [](const OutputSample& s) { return s.v_cg_E.z(); }},
+    {"dpsi_E_deg", "deg",
+     "yaw change from carriage relative to E (as dpsi_deg at release; differs by the aircraft's rotation later)",
+     [](const OutputSample& s) { return RadiansToDegrees(s.dpsi_E_rad); }},
+    {"dtheta_E_deg", "deg", "pitch change from carriage relative to E, nose up",
+     [](const OutputSample& s) { return RadiansToDegrees(s.dtheta_E_rad); }},
+    {"dphi_E_deg", "deg", "roll change from carriage relative to E, right wing down",
+     [](const OutputSample& s) { return RadiansToDegrees(s.dphi_E_rad); }},
+    {"alpha_total_deg", "deg",
+     "total angle of attack: between the store axis and its CG's velocity through the undisturbed air (free stream "
+     "only, without the airframe's perturbation flow), in [0, 180]",
+     [](const OutputSample& s) { return RadiansToDegrees(s.alpha_total_rad); }},
+    {"phi_aero_deg", "deg",
+     "aerodynamic roll angle of that velocity in body axes, atan2(v_y, v_z): 0 with the air from below, +90 from the "
+     "right; 0 when alpha_total_deg is 0",
+     [](const OutputSample& s) { return RadiansToDegrees(s.phi_aero_rad); }},
 };
 
 }  // namespace

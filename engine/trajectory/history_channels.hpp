@@ -2,8 +2,10 @@
 // The channels of a trajectory's time history, each defined once: its name (which carries its
 // unit), unit, meaning and how its value follows from one output sample. Recorder, results
 // writers, `storesep schema results` and the channel checks of study specs all read this table.
-// Positions and velocities in the aircraft frame A (ξ forward, η right, ζ down); body rates in
-// the store body frame B; angles in degrees at this edge.
+// Positions and velocities in the aircraft frame A (ξ forward, η right, ζ down), and beside them
+// (channels named *_E_*) in the air-mass frame E: inertial, at rest in the undisturbed air, its
+// origin and axes those of A at release (t = 0; frames.md). Body rates in the store body frame B;
+// angles in degrees at this edge.
 
 #include <span>
 #include <string_view>
@@ -23,6 +25,16 @@ struct OutputSample {
   double axis_angle_rad = 0.0;  ///< angle between the store axis and its carriage axis (branch-free)
   Vec3 v_cg_A = Vec3::Zero();   ///< CG velocity relative to the aircraft, m/s
   Vec3 w_AB_B = Vec3::Zero();   ///< body rates p, q, r, rad/s
+  Vec3 dp_cg_E = Vec3::Zero();  ///< CG displacement in E from the carriage CG position at release, E axes, m
+  Vec3 v_cg_E = Vec3::Zero();   ///< CG velocity in E (relative to the undisturbed air), E axes, m/s
+  double dpsi_E_rad = 0.0;      ///< attitude relative to E minus the carriage attitude (report fig 9): yaw
+  double dtheta_E_rad = 0.0;    ///< pitch
+  double dphi_E_rad = 0.0;      ///< roll
+  /// Angle between the store axis x_B and the CG's velocity through the undisturbed air, [0, π].
+  double alpha_total_rad = 0.0;
+  /// Aerodynamic roll angle atan2(v_y, v_z) of that velocity in B: 0 with the air from below the
+  /// store (pure α), +π/2 with the air from its right (pure β > 0); 0 when α_total = 0.
+  double phi_aero_rad = 0.0;
   const AerodynamicLoads* loads = nullptr;  ///< the loads at this sample (never null when recorded)
   clearance::ClearanceSample clearance;     ///< nearest counting component (none: NaN, -1)
 };

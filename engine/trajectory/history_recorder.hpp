@@ -1,10 +1,12 @@
 #pragma once
 // Samples a trajectory's state and loads into the output channels of its time history
-// (aircraft frame A; angles converted to degrees at this edge, names ending _deg).
+// (aircraft frame A, and the air-mass frame E through the aircraft's prescribed motion; angles
+// converted to degrees at this edge, names ending _deg).
 
 #include <cstddef>
 
 #include "engine/clearance/clearance_tracker.hpp"
+#include "engine/dynamics/aircraft_motion.hpp"
 #include "engine/dynamics/attitude.hpp"
 #include "engine/dynamics/rigid_body.hpp"
 #include "engine/trajectory/store_aerodynamics.hpp"
@@ -29,6 +31,9 @@ class HistoryRecorder {
   Vec3 p_A_cg_carriage_;
   dynamics::YawPitchRoll carriage_angles_;
   dynamics::YawPitchRoll previous_angles_;  // of the last sample, branch-continuous
+  dynamics::YawPitchRoll previous_angles_E_;  // the same relative to E
+  // The aircraft's motion through the air mass, also in unaccelerated flight (FlightState::AirVelocityAt_A).
+  dynamics::AircraftMotion motion_;
   Vec3 x_A_carriage_;                       // the store axis at carriage
   TimeHistory history_;
   TrajectoryMaxima maxima_;

@@ -27,3 +27,8 @@ storesep_add_test(NAME trajectory_manoeuvring_release_test
   SOURCES manoeuvring_release_test.cpp
   LIBS storesep::assembly storesep::trajectory storesep::config nlohmann_json::nlohmann_json
   LABELS verification)
+
+storesep_add_test(NAME trajectory_air_mass_histories_test
+  SOURCES air_mass_histories_test.cpp
+  LIBS storesep::assembly storesep::trajectory storesep::config nlohmann_json::nlohmann_json
+  LABELS verification)

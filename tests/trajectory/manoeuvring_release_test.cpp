@@ -208,6 +208,14 @@ TEST(ManoeuvringRelease, RollingAircraftMatchesAnIntegrationInTheAirMassFrame) {
     EXPECT_LT((CgDisplacement(run.result, i) - expected).norm(), 1e-7) << "t = " << t[i];
     const Eigen::Quaterniond q_AB = q_EA.conjugate() * q_EB;
     EXPECT_LT(Eigen::Quaterniond(Attitude(run.result, i)).angularDistance(q_AB), 1e-7) << "t = " << t[i];
+    // The air-mass frame channels: the CG's parabola and the attitude integrated in E directly.
+    const Vec3 dp_E(Channel(run.result, "dxi_E_m")[i], Channel(run.result, "deta_E_m")[i], Channel(run.result, "dzeta_E_m")[i]);
+    EXPECT_LT((dp_E - (cg_E - CarriageCg(c))).norm(), 1e-7) << "t = " << t[i];
+    constexpr double d = M_PI / 180.0;
+    const Mat3 R_EB = dynamics::RotationFromYawPitchRoll({Channel(run.result, "dpsi_E_deg")[i] * d,
+                                                          Channel(run.result, "dtheta_E_deg")[i] * d,
+                                                          Channel(run.result, "dphi_E_deg")[i] * d});
+    EXPECT_LT(Eigen::Quaterniond(R_EB).angularDistance(q_EB), 1e-7) << "t = " << t[i];
     largest_turn = std::max(largest_turn, q_AB.angularDistance(s0.q_AB));
   }
   // The store's CG is off its x axis (J_C has an xz product), so rolling with the aircraft it does
