@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "engine/common/units.hpp"
 #include "engine/config/configuration.hpp"
 
 #include "sweep/hashing.hpp"
@@ -199,6 +200,28 @@ const FlowField kFlowFields[] = {
      [](const FlowFacts& f) -> FieldValue { return Int(f.outcome.supercritical ? 1 : 0); }},
     {"peak_local_mach_at", FieldType::kString, "", "where that peak is: surface and location; empty when not built",
      [](const FlowFacts& f) -> FieldValue { return f.outcome.peak_at; }},
+    {"sideslip_deg", FieldType::kFloat64, "deg", "aircraft sideslip, wind from the right positive",
+     [](const FlowFacts& f) -> FieldValue { return f.sideslip_deg; }},
+    {"w_aircraft_xi_degps", FieldType::kFloat64, "deg/s",
+     "aircraft angular velocity w = p_a d + q_a (0, 1, 0) (roll p_a about the flight path d, pitch q_a), aircraft-frame "
+     "xi component; 0 without rotation",
+     [](const FlowFacts& f) -> FieldValue { return units::RadiansToDegrees(f.w_aircraft_A_radps.x()); }},
+    {"w_aircraft_eta_degps", FieldType::kFloat64, "deg/s", "aircraft angular velocity, eta component",
+     [](const FlowFacts& f) -> FieldValue { return units::RadiansToDegrees(f.w_aircraft_A_radps.y()); }},
+    {"w_aircraft_zeta_degps", FieldType::kFloat64, "deg/s", "aircraft angular velocity, zeta component",
+     [](const FlowFacts& f) -> FieldValue { return units::RadiansToDegrees(f.w_aircraft_A_radps.z()); }},
+    {"rotation_center_xi_m", FieldType::kFloat64, "m",
+     "aircraft-frame point the aircraft rotates about (flight.rotation_center), xi; 0 without rotation (then not part "
+     "of the flow key)",
+     [](const FlowFacts& f) -> FieldValue { return f.p_rotation_center_A_m.x(); }},
+    {"rotation_center_eta_m", FieldType::kFloat64, "m", "rotation center, eta",
+     [](const FlowFacts& f) -> FieldValue { return f.p_rotation_center_A_m.y(); }},
+    {"rotation_center_zeta_m", FieldType::kFloat64, "m", "rotation center, zeta",
+     [](const FlowFacts& f) -> FieldValue { return f.p_rotation_center_A_m.z(); }},
+    {"rotation_speed_mps", FieldType::kFloat64, "m/s",
+     "flight speed that scales the rotation's onset flow w x r / V (part of the flow key only with rotation; 0 "
+     "without)",
+     [](const FlowFacts& f) -> FieldValue { return f.rotation_speed_mps; }},
 };
 
 }  // namespace

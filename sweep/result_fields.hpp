@@ -18,6 +18,7 @@
 #include <variant>
 #include <vector>
 
+#include "engine/common/vector_types.hpp"
 #include "engine/trajectory/trajectory_result.hpp"
 #include "sweep/run_outcome.hpp"
 
@@ -99,6 +100,11 @@ struct FlowFacts {
   std::string config_json;  ///< the configuration of the group's first run
   std::int64_t run_count = 0;
   FlowOutcome outcome;      ///< what the executor logged when it built the flow
+  // The flow key's issue-16 inputs, as the key holds them (SI, aircraft frame A; zero when absent).
+  double sideslip_deg = 0.0;
+  Vec3 w_aircraft_A_radps = Vec3::Zero();
+  Vec3 p_rotation_center_A_m = Vec3::Zero();
+  double rotation_speed_mps = 0.0;
 };
 
 struct FlowField {

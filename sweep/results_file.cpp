@@ -8,6 +8,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "engine/common/units.hpp"
 #include "engine/trajectory/history_channels.hpp"
 #include "sweep/build_info.hpp"
 #include "sweep/hashing.hpp"
@@ -388,6 +389,10 @@ void WriteFlows(hid_t file, const StudyPlan& plan, const LogIndex& index, const 
         .run_count = static_cast<std::int64_t>(group.runs.size()),
         .outcome = {},
     };
+    facts.sideslip_deg = units::RadiansToDegrees(group.key.options.sideslip_rad);
+    facts.w_aircraft_A_radps = group.key.options.w_aircraft_A_radps;
+    facts.p_rotation_center_A_m = group.key.options.p_rotation_center_A_m;
+    facts.rotation_speed_mps = group.key.options.speed_mps;
     if (const auto logged = index.flows.find(static_cast<std::int64_t>(g)); logged != index.flows.end()) {
       facts.outcome = logged->second;
     }

@@ -261,6 +261,49 @@ TEST(Executor, RecordsEachFlowsPeakLocalMachAndRefusesSupercriticalRunsOnRequest
   EXPECT_EQ(ReadDoubles(folder / "warn.h5", "flows/peak_local_mach"), peak);
 }
 
+// Each flow's sideslip and aircraft rotation (issue 16 inputs of the flow key) are in /flows, so a
+// flow group can be identified from the file: per run, its /flows row holds its own inputs.
+TEST(Executor, RecordsEachFlowsSideslipAndAircraftRotation) {
+  const auto folder = ScratchFolder("executor_flow_key_inputs");
+  json document = StudyDocument();
+  document["base"]["overrides"]["/flight/rotation_center"] = {{"xi", -12.0}, {"eta", 0.0}, {"zeta", 0.5}};
+  document["sweep"]["axes"] = {{{"parameter", "sideslip_deg"}, {"values", {0.0, 3.0}}},
+                               {{"parameter", "aircraft_pitch_rate_deg_s"}, {"values", {0.0, 6.0}}}};
+  document["monte_carlo"]["samples"] = 2;
+  const StudyPlan plan = PlanStudy(SpecOrDie(folder, document));
+  ASSERT_EQ(plan.flows.size(), 4u);
+  const StudyOutcome outcome = RunStudy(plan, folder / "out.h5", Options(2, BuildAirframeFlow));
+  ASSERT_TRUE(outcome.complete);
+  const auto file = folder / "out.h5";
+  const auto sideslip = ReadDoubles(file, "inputs/sideslip_deg");
+  const auto pitch_rate = ReadDoubles(file, "inputs/aircraft_pitch_rate_deg_s");
+  const auto index_bytes = ReadAllDatasets(file).at("runs/flow_index");
+  std::vector<std::int64_t> flow_index(sideslip.size());
+  ASSERT_EQ(index_bytes.size(), flow_index.size() * sizeof(std::int64_t));
+  std::memcpy(flow_index.data(), index_bytes.data(), index_bytes.size());
+  const auto flow_sideslip = ReadDoubles(file, "flows/sideslip_deg");
+  const auto w_xi = ReadDoubles(file, "flows/w_aircraft_xi_degps");
+  const auto w_eta = ReadDoubles(file, "flows/w_aircraft_eta_degps");
+  const auto w_zeta = ReadDoubles(file, "flows/w_aircraft_zeta_degps");
+  const auto center_xi = ReadDoubles(file, "flows/rotation_center_xi_m");
+  const auto center_zeta = ReadDoubles(file, "flows/rotation_center_zeta_m");
+  const auto speed = ReadDoubles(file, "flows/rotation_speed_mps");
+  ASSERT_EQ(flow_sideslip.size(), 4u);
+  for (std::size_t i = 0; i < sideslip.size(); ++i) {
+    const auto g = static_cast<std::size_t>(flow_index[i]);
+    ASSERT_LT(g, flow_sideslip.size());
+    EXPECT_NEAR(flow_sideslip[g], sideslip[i], 1e-12) << i;
+    EXPECT_NEAR(w_eta[g], pitch_rate[i], 1e-12) << i;  // no roll: w = q_a along eta
+    EXPECT_EQ(w_xi[g], 0.0);
+    EXPECT_EQ(w_zeta[g], 0.0);
+    const bool rotating = pitch_rate[i] != 0.0;
+    // The base configuration is in US units; the file is SI. Without rotation the key holds zeros.
+    EXPECT_NEAR(center_xi[g], rotating ? -12.0 * 0.3048 : 0.0, 1e-12) << i;
+    EXPECT_NEAR(center_zeta[g], rotating ? 0.5 * 0.3048 : 0.0, 1e-12) << i;
+    EXPECT_EQ(speed[g] > 100.0, rotating) << i << " " << speed[g];
+  }
+}
+
 // A sink that fails (the completion log on a full disk) stops the workers at once: every outcome
 // computed after it would be lost. Main ran all 200 runs and only then rethrew.
 TEST(Executor, AFailingSinkStopsTheWorkers) {
