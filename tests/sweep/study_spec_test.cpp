@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/config/json_file.hpp"
+#include "engine/trajectory/history_channels.hpp"
 #include "sweep/parameters.hpp"
 #include "sweep/study_spec.hpp"
 #include "tests/sweep/sweep_test_support.hpp"
@@ -61,7 +62,10 @@ TEST(StudySpec, RejectsAnUnknownChannelListingTheKnownOnes) {
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].rfind("studies/x.json: /outputs/channels/1 = \"w_mps\": is not a history channel (one of dxi_m, "
                             "deta_m, dzeta_m,", 0), 0u) << errors[0];
-  EXPECT_NE(errors[0].find("nearest_component)"), std::string::npos) << errors[0];
+  // The whole table, to its last channel.
+  EXPECT_NE(errors[0].find(std::string(trajectory::HistoryChannelDefinitions().back().name) + ")"), std::string::npos)
+      << errors[0];
+  EXPECT_NE(errors[0].find("nearest_component, "), std::string::npos) << errors[0];
 }
 
 TEST(StudySpec, RejectsUnknownKeysAndDesignMismatches) {
