@@ -34,3 +34,8 @@ storesep_add_test(NAME trajectory_output_sampling_test
   SOURCES output_sampling_test.cpp
   LIBS storesep::assembly storesep::trajectory storesep::config nlohmann_json::nlohmann_json
   LABELS unit)
+
+storesep_add_test(NAME trajectory_air_mass_histories_test
+  SOURCES air_mass_histories_test.cpp
+  LIBS storesep::assembly storesep::trajectory storesep::config nlohmann_json::nlohmann_json
+  LABELS verification)
