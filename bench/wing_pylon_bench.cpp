@@ -1,13 +1,17 @@
 // Wing-pylon lattice: field interactions per second (vortices with images, and thickness strips)
 // and build (layout + influence matrix + right-hand sides) and solve times, for the reference
-// configuration and for a ~3000-vortex lattice of the same wing. The thickness strips three
+// configuration and for the 3,072-vortex lattice of the same wing (issue 17). The thickness strips three
 // ways: the scalar per-strip sum AddSourceStripVelocity (the path before SourceStripField), the
 // batched exact sheets and the batched far-field rules, with the store points at carriage and
 // dropped 1 m and 3 m (second argument, in cm).
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
+#include <Eigen/LU>
 #include <benchmark/benchmark.h>
 
 #include "engine/config/config_reader.hpp"
@@ -92,32 +96,101 @@ BENCHMARK(BM_ThicknessFieldScalarSum)->ArgNames({"points", "drop_cm"})->Args({64
 BENCHMARK(BM_ThicknessFieldBatchedExact)->ArgNames({"points", "drop_cm"})->Args({64, 0})->Args({64, 100})->Args({64, 300});
 BENCHMARK(BM_ThicknessFieldFarField)->ArgNames({"points", "drop_cm"})->Args({64, 0})->Args({64, 100})->Args({64, 300});
 
-void BM_BuildAndSolve(benchmark::State& state) {
+// The lattice of the AVL comparison in issue 17: 3,072 vortices, the reference wing at 12 x 255
+// elements and its pylon at 4 x 3. range(2): pylon rows (the pylon keeps 4 chordwise);
+// range(3): 1 to solve the antisymmetric part too (sideslip, roll and yaw), 0 for the symmetric
+// part only; range(4): thickness-strip columns (1, the default, or 0: one per lattice column).
+struct LatticeCase {
+  storesep::geometry::WingDescription wing;
+  std::vector<storesep::geometry::PylonDescription> pylons;
+  flow::WingPylonOptions options;
+};
+
+LatticeCase CaseOf(const benchmark::State& state) {
   const auto config = Reference();
-  auto wing = *config.airframe.wing;
-  wing.lattice.chordwise = static_cast<int>(state.range(0));
-  wing.lattice.spanwise = static_cast<int>(state.range(1));
+  LatticeCase c{*config.airframe.wing, config.airframe.pylons, {}};
+  c.wing.lattice.chordwise = static_cast<int>(state.range(0));
+  c.wing.lattice.spanwise = static_cast<int>(state.range(1));
+  for (auto& pylon : c.pylons) pylon.lattice.spanwise = static_cast<int>(state.range(2));
+  c.options.thickness.spanwise_strips = static_cast<int>(state.range(4));
+  return c;
+}
+
+void BM_BuildAndSolve(benchmark::State& state) {
+  const LatticeCase c = CaseOf(state);
+  const bool with_antisymmetric = state.range(3) != 0;
   int n = 0;
   for (auto _ : state) {
-    auto problem = flow::AssembleWingPylonProblem(wing, config.airframe.pylons, nullptr, {}, 0.4);
+    auto problem = flow::AssembleWingPylonProblem(c.wing, c.pylons, nullptr, {}, 0.4, c.options);
     n = problem.lattice.size();
-    benchmark::DoNotOptimize(flow::WingPylonSolution::Solve(std::move(problem)).Circulation(0.1).data());
+    benchmark::DoNotOptimize(flow::WingPylonSolution::Solve(std::move(problem), with_antisymmetric).Circulation(0.1).data());
   }
   state.counters["n_vortices"] = n;
 }
-BENCHMARK(BM_BuildAndSolve)->Args({4, 12})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_BuildAndSolve)->Args({12, 248})->Unit(benchmark::kMillisecond)->Iterations(1);
+const std::vector<std::string> kLatticeArgs = {"chordwise", "spanwise", "pylon_rows", "antisym", "strip_cols"};
+BENCHMARK(BM_BuildAndSolve)->ArgNames(kLatticeArgs)->Args({4, 12, 2, 1, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BuildAndSolve)->ArgNames(kLatticeArgs)->Args({12, 248, 2, 1, 1})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_BuildAndSolve)
+    ->ArgNames(kLatticeArgs)
+    ->Args({12, 255, 3, 0, 1})
+    ->Args({12, 255, 3, 1, 1})
+    ->Args({12, 255, 3, 0, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+
+// The path before issue 17, through the public kernels: self + image and self - image matrices
+// each with its image kernel, every strip at every control point, LU of a copy. Reports the
+// largest difference of its circulations (Gamma_0, Gamma_1, Gamma_beta; m per unit V) from
+// WingPylonSolution::Solve's, and their largest magnitude.
+void BM_DirectAssemblyAndSolve(benchmark::State& state) {
+  const LatticeCase c = CaseOf(state);
+  Eigen::VectorXd gamma0, gamma1, gamma_beta;
+  for (auto _ : state) {
+    auto problem = flow::AssembleWingPylonProblem(c.wing, c.pylons, nullptr, {}, 0.4, c.options);
+    const auto& lattice = problem.lattice;
+    Vec3Batch external(lattice.size());
+    flow::AddSourceStripVelocity(problem.strips.wing, lattice.control_points_I, external);
+    flow::AddSourceStripVelocity(problem.strips.pylon, lattice.control_points_I, external);
+    const flow::HorseshoeSet horseshoes(lattice.horseshoes);
+    const Eigen::MatrixXd symmetric = flow::CalcNormalWashMatrix(horseshoes, lattice.control_points_I, lattice.normals_I,
+                                                                 flow::Symmetry::kWithRightPanelImage);
+    const Eigen::MatrixXd antisymmetric = flow::CalcNormalWashMatrix(
+        horseshoes, lattice.control_points_I, lattice.normals_I, flow::Symmetry::kWithAntisymmetricRightPanelImage);
+    const auto rhs = flow::AssembleBoundaryConditions(lattice, problem.stretch, external);
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(symmetric), lu_a(antisymmetric);
+    gamma0 = lu.solve(rhs.alpha_independent);
+    gamma1 = lu.solve(rhs.per_unit_alpha);
+    gamma_beta = lu_a.solve(rhs.per_unit_sideslip);
+    benchmark::DoNotOptimize(gamma0.data());
+  }
+  // After the timed loop: not counted.
+  const auto solution = flow::WingPylonSolution::Solve(flow::AssembleWingPylonProblem(c.wing, c.pylons, nullptr, {}, 0.4, c.options));
+  state.counters["max_abs_dgamma"] = std::max({(solution.AlphaIndependentCirculation() - gamma0).cwiseAbs().maxCoeff(),
+                                               (solution.CirculationPerUnitAlpha() - gamma1).cwiseAbs().maxCoeff(),
+                                               (solution.AntisymmetricCirculationPerUnitSideslip() - gamma_beta).cwiseAbs().maxCoeff()});
+  state.counters["max_abs_gamma"] = std::max({gamma0.cwiseAbs().maxCoeff(), gamma1.cwiseAbs().maxCoeff(), gamma_beta.cwiseAbs().maxCoeff()});
+}
+BENCHMARK(BM_DirectAssemblyAndSolve)->ArgNames(kLatticeArgs)->Args({4, 12, 2, 1, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DirectAssemblyAndSolve)
+    ->ArgNames(kLatticeArgs)
+    ->Args({12, 255, 3, 1, 1})
+    ->Args({12, 255, 3, 1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 void BM_AssembleOnly(benchmark::State& state) {
-  const auto config = Reference();
-  auto wing = *config.airframe.wing;
-  wing.lattice.chordwise = static_cast<int>(state.range(0));
-  wing.lattice.spanwise = static_cast<int>(state.range(1));
+  const LatticeCase c = CaseOf(state);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(flow::AssembleWingPylonProblem(wing, config.airframe.pylons, nullptr, {}, 0.4).influence.data());
+    benchmark::DoNotOptimize(flow::AssembleWingPylonProblem(c.wing, c.pylons, nullptr, {}, 0.4, c.options).influence.data());
   }
 }
-BENCHMARK(BM_AssembleOnly)->Args({12, 248})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_AssembleOnly)->ArgNames(kLatticeArgs)->Args({12, 248, 2, 1, 1})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_AssembleOnly)
+    ->ArgNames(kLatticeArgs)
+    ->Args({12, 255, 3, 1, 1})
+    ->Args({12, 255, 3, 1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace
 

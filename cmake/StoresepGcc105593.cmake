@@ -27,6 +27,7 @@ set(storesep_gcc105593_sources
   flow_airframe_flow_test tests/flow_field/airframe_flow_test.cpp
   flow_wing_pylon_flow_test tests/flow_field/wing_pylon_flow_test.cpp
   flow_wing_pylon_lattice_test tests/flow_field/wing_pylon_lattice_test.cpp
+  flow_wing_pylon_assembly_test tests/flow_field/wing_pylon_assembly_test.cpp
   flow_wing_pylon_convergence_test tests/flow_field/wing_pylon_convergence_test.cpp
   flow_wing_pylon_asymmetric_test tests/flow_field/wing_pylon_asymmetric_test.cpp
   loads_body_loads_test tests/loads/body_loads_test.cpp
@@ -34,6 +35,7 @@ set(storesep_gcc105593_sources
   loads_source_doublet_test tests/loads/source_doublet_test.cpp
   loads_store_flow_test tests/loads/store_flow_test.cpp
   sweep_monte_carlo_test tests/sweep/monte_carlo_test.cpp
+  wing_pylon_bench bench/wing_pylon_bench.cpp
 )
 
 # Call once every target of the list has been defined (targets that are not built, e.g. the tests

@@ -43,10 +43,13 @@
 //
 // Thread safety: pure functions.
 
+#include <span>
+
 #include <Eigen/Core>
 
 #include "engine/common/vector_types.hpp"
 #include "engine/flow/prandtl_glauert.hpp"
+#include "engine/flow/source_strip.hpp"
 #include "engine/flow/wing_pylon_layout.hpp"
 
 namespace storesep::flow {
@@ -69,5 +72,25 @@ struct BoundaryConditionRhs {
 /// for the formula).
 BoundaryConditionRhs AssembleBoundaryConditions(const WingPylonLattice& lattice, const MachStretch& stretch,
                                                 const Vec3Batch& external_velocity_I);
+
+/// Adds to external_velocity_I (per unit V, one per lattice element) the velocity of each
+/// thickness strip at each control point where it can enter eq 6-7, i.e. all pairs except a
+/// strip coplanar with the element at an element whose right-hand side has no u_i' term. Why
+/// those vanish exactly: in the strip's own plane the sheet's velocity is its principal value
+/// sigma / (4 pi) sum_k L_k nu_k (source_strip.hpp; the +-sigma / 2 normal jump is the thickness
+/// itself, and the boundary condition holds on the mean surface), and every edge normal
+/// nu_k = e_k x n_s / |e_k| is orthogonal to the strip normal n_s. So when the element normal n is
+/// +-n_s the normal wash n . u of the strip is zero (to roundoff, 1e-16 of |u|), and eq 6's only
+/// other external term, beta alpha_l u_i' cos phi, vanishes where alpha_l = 0 (a flat element)
+/// and on pylons (eq 7 has none). On a flat wing without dihedral that is every wing strip and
+/// its image at every wing control point, and each pylon's own strips at its control points.
+/// Kept: strips of another dihedral segment or of the image of a dihedral panel, wing strips at
+/// pylon control points and pylon strips at wing ones (their normal wash is not zero), and all
+/// strips at cambered, twisted or incident elements (their in-plane u_i' enters through alpha_l).
+/// Coplanar means within half the source_strip kernel's on-plane tolerance and with normals
+/// parallel to 1e-14, so every skipped term is one the kernel evaluates in the plane.
+/// Throws std::invalid_argument unless external_velocity_I has one entry per element.
+void AddThicknessVelocityEnteringBoundaryConditions(std::span<const SourceStrip> strips, const WingPylonLattice& lattice,
+                                                    Vec3Batch& external_velocity_I);
 
 }  // namespace storesep::flow

@@ -23,19 +23,35 @@ WingPylonProblem AssembleWingPylonProblem(const geometry::WingDescription& wing,
   const WingPylonLattice& lattice = problem.lattice;
   problem.external_velocity_I = Vec3Batch(lattice.size());
   for (const PointSourceSet* body : body_sources) body->AddInducedVelocity(lattice.control_points_I, problem.external_velocity_I);
-  AddSourceStripVelocity(problem.strips.wing, lattice.control_points_I, problem.external_velocity_I);
-  AddSourceStripVelocity(problem.strips.pylon, lattice.control_points_I, problem.external_velocity_I);
+  AddThicknessVelocityEnteringBoundaryConditions(problem.strips.wing, lattice, problem.external_velocity_I);
+  AddThicknessVelocityEnteringBoundaryConditions(problem.strips.pylon, lattice, problem.external_velocity_I);
 
-  problem.influence = CalcNormalWashMatrix(HorseshoeSet(lattice.horseshoes), lattice.control_points_I,
-                                           lattice.normals_I, Symmetry::kWithRightPanelImage);
-  problem.influence_antisymmetric = CalcNormalWashMatrix(HorseshoeSet(lattice.horseshoes), lattice.control_points_I,
-                                                         lattice.normals_I, Symmetry::kWithAntisymmetricRightPanelImage);
+  // The image horseshoe's velocity at a control point p is the mirror (eta -> -eta) of the
+  // horseshoe's own velocity at the mirrored point p~, so its normal wash there is n~ . v(p~) with
+  // the mirrored normal n~: the image matrix is the self matrix of the mirrored control points.
+  // Each part is evaluated once (half the horseshoe evaluations of assembling self + image and
+  // self - image separately) and the two matrices are formed in place from them.
+  const HorseshoeSet horseshoes(lattice.horseshoes);
+  Vec3Batch mirrored_points_I = lattice.control_points_I, mirrored_normals_I = lattice.normals_I;
+  mirrored_points_I.y = -mirrored_points_I.y;
+  mirrored_normals_I.y = -mirrored_normals_I.y;
+  problem.influence = CalcNormalWashMatrix(horseshoes, lattice.control_points_I, lattice.normals_I, Symmetry::kNone);
+  problem.influence_antisymmetric = CalcNormalWashMatrix(horseshoes, mirrored_points_I, mirrored_normals_I, Symmetry::kNone);
+  double* self_then_symmetric = problem.influence.data();
+  double* image_then_antisymmetric = problem.influence_antisymmetric.data();
+  for (Eigen::Index k = 0; k < problem.influence.size(); ++k) {
+    const double self = self_then_symmetric[k], image = image_then_antisymmetric[k];
+    self_then_symmetric[k] = self + image;
+    image_then_antisymmetric[k] = self - image;
+  }
   problem.rhs = AssembleBoundaryConditions(lattice, problem.stretch, problem.external_velocity_I);
   return problem;
 }
 
 WingPylonSolution WingPylonSolution::Solve(WingPylonProblem problem, bool with_antisymmetric) {
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(problem.influence);
+  // Factored in place (Eigen's inplace decomposition through Ref): no copy of the n^2 matrix into
+  // fresh pages, which cost about as much as a third of the factorisation itself at n = 3000.
+  const Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXd>> lu(problem.influence);
   // Partial pivoting does not detect singularity; a vanishing reciprocal condition estimate does.
   const double rcond = lu.rcond();
   // Only the geometry makes it singular (coincident or degenerate panels, e.g. two pylons at the
@@ -51,7 +67,7 @@ WingPylonSolution WingPylonSolution::Solve(WingPylonProblem problem, bool with_a
   solution.gamma1_ = lu.solve(problem.rhs.per_unit_alpha);
   solution.gamma_q_ = lu.solve(problem.rhs.per_unit_pitch_rate);
   if (with_antisymmetric && problem.influence_antisymmetric.size() > 0) {
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu_a(problem.influence_antisymmetric);
+    const Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXd>> lu_a(problem.influence_antisymmetric);
     if (lu_a.rcond() > 1e-14) {
       solution.gamma_beta_ = lu_a.solve(problem.rhs.per_unit_sideslip);
       solution.gamma_p_ = lu_a.solve(problem.rhs.per_unit_roll_rate);

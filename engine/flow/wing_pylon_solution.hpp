@@ -55,7 +55,10 @@ struct WingPylonProblem {
   MachStretch stretch{0.0};
   WingPylonLattice lattice;
   ThicknessStrips strips;
-  Vec3Batch external_velocity_I;  ///< u_i' / V at each control point (bodies + thickness)
+  /// u_i' / V at each control point (bodies + thickness) as it enters eq 6-7: without the
+  /// in-plane velocity of strips coplanar with an element it cannot enter
+  /// (AddThicknessVelocityEnteringBoundaryConditions).
+  Vec3Batch external_velocity_I;
   Eigen::MatrixXd influence;      ///< A(v, n) of report eq 6-7 (1/m), CalcNormalWashMatrix with images
   /// The antisymmetric part's matrix: self minus image (kWithAntisymmetricRightPanelImage).
   Eigen::MatrixXd influence_antisymmetric;
@@ -95,8 +98,8 @@ WingPylonProblem AssembleWingPylonProblem(const geometry::WingDescription& wing,
 /// The solved wing-pylon lattice at one Mach number.
 class WingPylonSolution {
  public:
-  /// Factors problem.influence and problem.influence_antisymmetric once each (Eigen dense
-  /// partial-pivot LU) and solves for the per-unit right-hand sides. The matrices are not kept.
+  /// Factors problem.influence and problem.influence_antisymmetric once each, in place (Eigen
+  /// dense partial-pivot LU) and solves for the per-unit right-hand sides. The matrices are not kept.
   /// Throws InputError if the symmetric matrix is singular; a singular antisymmetric matrix
   /// (a pylon on its own image) only makes asymmetric onsets unavailable (Circulation throws).
   /// with_antisymmetric = false skips the antisymmetric factorisation (timing comparisons).

@@ -8,6 +8,10 @@ storesep_add_test(NAME flow_wing_pylon_lattice_test
   SOURCES wing_pylon_lattice_test.cpp
   LIBS storesep::flow storesep::config
   LABELS verification)
+storesep_add_test(NAME flow_wing_pylon_assembly_test
+  SOURCES wing_pylon_assembly_test.cpp
+  LIBS storesep::flow storesep::config
+  LABELS verification)
 storesep_add_test(NAME flow_wing_pylon_flow_test
   SOURCES wing_pylon_flow_test.cpp
   LIBS storesep::flow storesep::config

@@ -109,7 +109,9 @@ TEST(WingPylonLattice, SymmetricWingAtZeroAlphaCarriesNoLoadAndThicknessAloneNoL
   const WingPylonSolution solution = SolveAlone(wing, 0.5);
   // The thickness strips are present and do displace the flow at the control points...
   EXPECT_GT(solution.Strips().wing.size(), 0u);
-  EXPECT_GT(solution.ExternalVelocity_I().x.abs().maxCoeff(), 1e-3);
+  Vec3Batch strip_velocity(solution.Lattice().size());
+  AddSourceStripVelocity(solution.Strips().wing, solution.Lattice().control_points_I, strip_velocity);
+  EXPECT_GT(strip_velocity.x.abs().maxCoeff(), 1e-3);
   // ...but induce no velocity normal to the chord plane, hence no circulation and no lift.
   EXPECT_LT(solution.AlphaIndependentCirculation().cwiseAbs().maxCoeff(), 1e-14);
   EXPECT_LT(std::abs(CalcWingLift(solution, wing, 0.0).cl), 1e-14);
