@@ -89,9 +89,11 @@ void BM_FinnedMonteCarlo(benchmark::State& state) {
     return p;
   }();
   const RunFunctionFactory make_run = [] {
+    // As storesep sweep's run function: a workspace and a clearance-model memo per thread.
     auto workspace = std::make_shared<trajectory::TrajectoryWorkspace>();
-    return RunFunction([workspace](const config::Configuration& c, const flow::AirframeFlow& f) {
-      return trajectory::SimulateTrajectory(f, assembly::MakeStoreCase(c), *workspace);
+    auto clearance = std::make_shared<assembly::ClearanceModelMemo>();
+    return RunFunction([workspace, clearance](const config::Configuration& c, const flow::AirframeFlow& f) {
+      return trajectory::SimulateTrajectory(f, assembly::MakeStoreCase(c, *clearance), *workspace);
     });
   };
   ExecuteOnOneFlow(state, plan, make_run, threads);

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -105,6 +106,9 @@ void WriteOutcomes(OutcomeQueue& queue, RunSink& sink, ProgressMeter* progress, 
 
 // A group's AirframeFlow, or the result every run of the group records because it could not be built.
 struct GroupFlow {
+  /// The run the flow was built from, kept so that it is not materialized (patched and parsed) twice.
+  std::uint64_t representative_run_id = 0;
+  MaterializedRun representative;
   std::shared_ptr<const flow::AirframeFlow> flow;
   std::optional<trajectory::TrajectoryResult> build_failure;
   std::optional<flow::PeakLocalMach> peak;  // set with flow
@@ -113,8 +117,10 @@ struct GroupFlow {
 GroupFlow BuildGroupFlow(const StudyPlan& plan, const FlowGroup& group, std::uint64_t representative_run_id,
                          const FlowBuilder& build_flow, WingSolutionCache& wing_solutions) {
   // Any valid run of the group describes the same airframe, Mach, alpha and store.
-  const MaterializedRun representative = MaterializeRun(plan, plan.runs[representative_run_id]);
   GroupFlow out;
+  out.representative_run_id = representative_run_id;
+  out.representative = MaterializeRun(plan, plan.runs[representative_run_id]);
+  const MaterializedRun& representative = out.representative;
   try {
     if (!representative.configuration) throw std::invalid_argument(representative.error);
     out.flow = wing_solutions.Build(group.wing_solution_key, *representative.configuration, build_flow);
@@ -178,7 +184,9 @@ class StudyExecution {
         Emit(id, *group_flow.build_failure);
         return;
       }
-      const MaterializedRun materialized = MaterializeRun(plan_, plan_.runs[id]);
+      std::optional<MaterializedRun> own;
+      if (id != group_flow.representative_run_id) own = MaterializeRun(plan_, plan_.runs[id]);
+      const MaterializedRun& materialized = own ? *own : group_flow.representative;
       if (!materialized.configuration) {
         Emit(id, FailedResult(TrajectoryStatus::kInvalidInput, materialized.error));
         return;

@@ -1,6 +1,7 @@
 #include "engine/assembly/store_case_assembly.hpp"
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <stdexcept>
 
@@ -19,8 +20,49 @@ std::shared_ptr<const clearance::AirframeClearanceModel> MakeClearanceModel(cons
   return model;
 }
 
-trajectory::StoreCase MakeStoreCase(const config::Configuration& config,
-                                    std::shared_ptr<const clearance::AirframeClearanceModel> clearance_model) {
+namespace {
+
+// The airframe as the clearance model sees it: of each store type only the shape, the moment
+// center (where the fins and the carriage axis point are placed) and the empennage enter
+// AirframeClearanceModel; mass, CG, inertia and the aerodynamic coefficients, which a Monte Carlo
+// study disperses run by run, are reset so that they do not change the key.
+geometry::AirframeDescription ClearanceGeometryOf(const geometry::AirframeDescription& airframe) {
+  geometry::AirframeDescription geometry = airframe;
+  for (auto& [name, type] : geometry.store_types) {
+    const geometry::StoreType& given = airframe.store_types.at(name);
+    type = geometry::StoreType{};
+    type.name = given.name;
+    type.shape = given.shape;
+    type.mass.moment_center_aft_of_nose_m = given.mass.moment_center_aft_of_nose_m;
+    type.empennage = given.empennage;
+  }
+  return geometry;
+}
+
+}  // namespace
+
+std::shared_ptr<const clearance::AirframeClearanceModel> ClearanceModelMemo::For(const config::Configuration& config) {
+  if (!config.release) throw std::invalid_argument("the configuration has no /release");
+  Key key{ClearanceGeometryOf(config.airframe), config.release->store, ClearanceOptionsFrom(config.clearance).model};
+  if (key_ && key_->released_store == key.released_store && key_->options == key.options &&
+      key_->airframe == key.airframe) {
+    return model_;
+  }
+  // Forgotten first: a build that throws leaves no stale key behind.
+  key_.reset();
+  model_ = MakeClearanceModel(config);
+  ++built_;
+  key_ = std::move(key);
+  return model_;
+}
+
+namespace {
+
+// The case; its clearance model (null: nothing to clear) is asked for last, after the checks of
+// the store itself, so that their messages come first.
+trajectory::StoreCase MakeStoreCaseWithModel(
+    const config::Configuration& config,
+    const std::function<std::shared_ptr<const clearance::AirframeClearanceModel>()>& clearance_model) {
   if (!config.release) throw std::invalid_argument("the configuration has no /release");
   const auto& release = *config.release;
   const geometry::StoreInstance* store = config.airframe.FindStore(release.store);
@@ -96,9 +138,20 @@ trajectory::StoreCase MakeStoreCase(const config::Configuration& config,
       .hook_delay_s = release.hook_delay_s,
       .options = TrajectoryOptionsFrom(config.trajectory),
       .integration = IntegrationOptionsFrom(config.trajectory),
-      .clearance_model = clearance_model ? std::move(clearance_model) : MakeClearanceModel(config),
+      .clearance_model = clearance_model(),
       .clearance = ClearanceOptionsFrom(config.clearance),
   };
+}
+
+}  // namespace
+
+trajectory::StoreCase MakeStoreCase(const config::Configuration& config,
+                                    std::shared_ptr<const clearance::AirframeClearanceModel> clearance_model) {
+  return MakeStoreCaseWithModel(config, [&] { return clearance_model ? std::move(clearance_model) : MakeClearanceModel(config); });
+}
+
+trajectory::StoreCase MakeStoreCase(const config::Configuration& config, ClearanceModelMemo& memo) {
+  return MakeStoreCaseWithModel(config, [&] { return memo.For(config); });
 }
 
 }  // namespace storesep::assembly

@@ -21,6 +21,7 @@ struct StrokeExclusion {
 
 struct ClearanceModelOptions {
   double fin_thickness_m = 0.0;  ///< full thickness of every store's fin plates
+  bool operator==(const ClearanceModelOptions&) const = default;
 };
 
 struct ClearanceOptions {

@@ -13,3 +13,8 @@ storesep_add_test(NAME assembly_flight_resolution_test
   SOURCES flight_resolution_test.cpp
   LIBS storesep::assembly
   LABELS unit)
+
+storesep_add_test(NAME assembly_clearance_model_memo_test
+  SOURCES clearance_model_memo_test.cpp
+  LIBS storesep::assembly
+  LABELS unit)

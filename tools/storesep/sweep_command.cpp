@@ -13,11 +13,13 @@
 
 namespace storesep::cli {
 sweep::RunFunctionFactory CliRunFunction() {
-  // The executor asks once per worker thread, so each thread owns its workspace.
+  // The executor asks once per worker thread, so each thread owns its workspace and its
+  // clearance-model memo (the model is rebuilt only when a run's geometry differs from the last).
   return [] {
     auto workspace = std::make_shared<trajectory::TrajectoryWorkspace>();
-    return sweep::RunFunction([workspace](const config::Configuration& config, const flow::AirframeFlow& flow) {
-      return trajectory::SimulateTrajectory(flow, assembly::MakeStoreCase(config), *workspace);
+    auto clearance = std::make_shared<assembly::ClearanceModelMemo>();
+    return sweep::RunFunction([workspace, clearance](const config::Configuration& config, const flow::AirframeFlow& flow) {
+      return trajectory::SimulateTrajectory(flow, assembly::MakeStoreCase(config, *clearance), *workspace);
     });
   };
 }
