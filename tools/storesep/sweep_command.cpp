@@ -14,11 +14,14 @@
 
 namespace storesep::cli {
 sweep::RunFunctionFactory CliRunFunction(bool record_loads) {
-  // The executor asks once per worker thread, so each thread owns its workspace.
+  // The executor asks once per worker thread, so each thread owns its workspace and its
+  // clearance-model memo (the model is rebuilt only when a run's geometry differs from the last).
   return [record_loads] {
     auto workspace = std::make_shared<trajectory::TrajectoryWorkspace>();
-    return sweep::RunFunction([workspace, record_loads](const config::Configuration& config, const flow::AirframeFlow& flow) {
-      trajectory::StoreCase store_case = assembly::MakeStoreCase(config);
+    auto clearance = std::make_shared<assembly::ClearanceModelMemo>();
+    return sweep::RunFunction([workspace, clearance, record_loads](const config::Configuration& config,
+                                                                   const flow::AirframeFlow& flow) {
+      trajectory::StoreCase store_case = assembly::MakeStoreCase(config, *clearance);
       store_case.integration.record_loads = record_loads;
       return trajectory::SimulateTrajectory(flow, store_case, *workspace);
     });
