@@ -14,6 +14,7 @@ add_subdirectory(assembly)
 add_subdirectory(regression)
 add_subdirectory(docs)
 add_subdirectory(tools)
+add_subdirectory(cluster)
 
 add_test(NAME layering_rules COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.cmake)
 set_tests_properties(layering_rules PROPERTIES LABELS unit)

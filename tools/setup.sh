@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-jsonschema python3-numpy python3-h5py python3-matplotlib python3-pandas
   chromium  # headless, for the test that renders `storesep report`'s page (tools_report_html)
+  munge slurm-wlm  # the single-node Slurm cluster the cluster tests start (tests/cluster)
 )
 missing=()
 for package in "${packages[@]}"; do

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: set up and build, then CTest (GoogleTest and Python checks).
 #   tools/test.sh             all tests
-#   tools/test.sh -L unit     CTest arguments pass through (labels: unit, verification, regression, end_to_end, fuzz)
+#   tools/test.sh -L unit     CTest arguments pass through (labels: unit, verification, regression, end_to_end, fuzz, cluster)
 #   tools/test.sh --sanitize  the step before a release (not CI): the whole suite under ASan+UBSan in
 #                             build-asan, then the sweep executor tests under TSan in build-tsan
 #                             (README "Before a release"); STORESEP_JOBS=N sets build and test jobs (2)
