@@ -20,6 +20,9 @@ add_library(storesep_sweep
   random_streams.cpp
   result_fields.cpp
   results_file.cpp
+  shard_environment.cpp
+  shard_merge.cpp
+  shard_partition.cpp
   run_outcome.cpp
   sobol.cpp
   stored_run.cpp

@@ -2,6 +2,7 @@
 
 #include <hdf5_hl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -163,15 +164,28 @@ struct Layout {
   std::size_t time_count = 0;   ///< the common grid (a round keeps the study's)
   double output_interval_s = 0.0;
   std::size_t flows = 0;        ///< rows of /flows
-  std::vector<std::int64_t> flow_of_group;  ///< the plan's flow groups' rows in /flows
+  std::vector<std::int64_t> flow_of_group;  ///< the plan's flow groups' rows in /flows (-1: not in the file)
   std::size_t old_flows = 0;
+  /// A shard (WriteShardResultsFile): the plan runs written, ascending, its rows' study run ids; its
+  /// flows' study indices per row of /flows (the `flow` scale); its runs of each plan group. Empty:
+  /// every plan run, row = flow index, a group's run count.
+  std::vector<std::uint64_t> plan_runs;
+  std::vector<std::int64_t> flow_id_of_row;
+  std::vector<std::int64_t> runs_of_group;
+
+  std::size_t PlanRun(std::size_t local) const { return plan_runs.empty() ? local : plan_runs[local]; }
+  std::int64_t FlowId(std::int64_t row) const {
+    return flow_id_of_row.empty() || row < 0 ? row : flow_id_of_row.at(static_cast<std::size_t>(row));
+  }
 };
 
 DimensionScales WriteDimensionScales(hid_t file, const Layout& layout) {
   const std::size_t n = layout.runs;
   std::vector<std::int64_t> run_ids(n), flow_ids(layout.flows);
-  for (std::size_t i = 0; i < n; ++i) run_ids[i] = static_cast<std::int64_t>(i);
-  for (std::size_t i = 0; i < flow_ids.size(); ++i) flow_ids[i] = static_cast<std::int64_t>(i);
+  for (std::size_t i = 0; i < n; ++i) {
+    run_ids[i] = static_cast<std::int64_t>(i < layout.old_runs ? i : layout.old_runs + layout.PlanRun(i - layout.old_runs));
+  }
+  for (std::size_t i = 0; i < flow_ids.size(); ++i) flow_ids[i] = layout.FlowId(static_cast<std::int64_t>(i));
   std::vector<double> times(layout.time_count);
   for (std::size_t k = 0; k < times.size(); ++k) times[k] = static_cast<double>(k) * layout.output_interval_s;
   DimensionScales scales{WriteInts(file, "run", run_ids, "1"), WriteDoubles(file, "time", times, "s"),
@@ -295,7 +309,7 @@ void WriteRunsAndHistory(hid_t file, const StudyPlan& plan, const std::filesyste
     history.CopyExistingRows(first < layout.old_runs ? std::min(count, layout.old_runs - first) : 0);
     for (std::size_t r = first < layout.old_runs ? layout.old_runs - first : 0; r < count; ++r) {
       const std::size_t i = first + r;
-      const std::size_t local = i - layout.old_runs;
+      const std::size_t local = layout.PlanRun(i - layout.old_runs);
       LoggedRun logged = ReadLoggedRun(log, index, index.offset_of_run[local], log_path.string());
       for (std::size_t f = 0; f < result_fields.size(); ++f) result_columns[f].Set(i, std::move(logged.fields[f]));
       const PlannedRun& run = plan.runs[local];
@@ -304,7 +318,7 @@ void WriteRunsAndHistory(hid_t file, const StudyPlan& plan, const std::filesyste
           .sample = run.sample,
           .seed = plan.spec.monte_carlo.seed,
           .cache_key = run.valid ? HexOf(run.cache_key) : "",
-          .flow_index = run.valid ? layout.flow_of_group.at(static_cast<std::size_t>(run.flow_index)) : -1,
+          .flow_index = run.valid ? layout.FlowId(layout.flow_of_group.at(static_cast<std::size_t>(run.flow_index))) : -1,
           .time_valid_length = history.Add(r, logged.history),
       };
       for (std::size_t f = 0; f < plan_fields.size(); ++f) plan_columns[f].Set(i, plan_fields[f].read(facts));
@@ -343,7 +357,7 @@ void WriteInputs(hid_t file, const StudyPlan& plan, const DimensionScales& scale
       values.Load(Handle(H5Dopen2(layout.existing, path.c_str(), H5P_DEFAULT), H5Dclose, "open " + path), old, path);
     }
     for (std::size_t i = old; i < n; ++i) {
-      const json& v = plan.runs[i - old].inputs[p];
+      const json& v = plan.runs[layout.PlanRun(i - old)].inputs[p];
       if (parameter.is_string) values.Set(i, v.is_string() ? v.get<std::string>() : v.dump());
       else values.Set(i, v.get<double>());
     }
@@ -373,7 +387,10 @@ void WriteFlows(hid_t file, const StudyPlan& plan, const LogIndex& index, const 
   }
   for (std::size_t g = 0; g < plan.flows.size(); ++g) {
     const FlowGroup& group = plan.flows[g];
+    if (layout.flow_of_group[g] < 0) continue;  // a flow of another shard
     const auto row = static_cast<std::size_t>(layout.flow_of_group[g]);
+    const auto run_count =
+        layout.runs_of_group.empty() ? static_cast<std::int64_t>(group.runs.size()) : layout.runs_of_group[g];
     if (row < layout.old_flows) {
       // A flow the study had already: its row stays, with the round's runs counted.
       if (run_count_column < fields.size()) columns[run_count_column].AddInt(row, static_cast<std::int64_t>(group.runs.size()));
@@ -385,7 +402,7 @@ void WriteFlows(hid_t file, const StudyPlan& plan, const LogIndex& index, const 
         .released_store = group.released_store,
         .cache_key = HexOf(group.cache_key),
         .config_json = group.config_json,
-        .run_count = static_cast<std::int64_t>(group.runs.size()),
+        .run_count = run_count,
         .outcome = {},
     };
     if (const auto logged = index.flows.find(static_cast<std::int64_t>(g)); logged != index.flows.end()) {
@@ -469,6 +486,17 @@ void WriteBuildAttributes(hid_t file) {
   for (const auto& attribute : kBuildAttributes) h5::WriteAttribute(file, attribute.name, ThisBuild().*attribute.value);
 }
 
+Handle CreateResultsDataset(hid_t parent, const std::string& name, hid_t file_type, const std::vector<hsize_t>& dims,
+                            const std::string& units) {
+  std::vector<hsize_t> chunk;
+  if (dims.size() == 1) {
+    chunk = {std::max<hsize_t>(1, std::min<hsize_t>(dims[0], kTableChunkRows))};
+  } else {
+    chunk = {HistoryChunkRows(dims.at(0), dims.at(1)), std::max<hsize_t>(dims.at(1), 1)};
+  }
+  return CreateDataset(parent, name, file_type, dims, chunk, H5Tget_class(file_type) != H5T_STRING, units);
+}
+
 std::size_t HistoryChunkRows(std::size_t runs, std::size_t time_count) {
   const std::size_t row_bytes = std::max<std::size_t>(time_count, 1) * sizeof(double);
   std::size_t rows = 64;
@@ -479,10 +507,14 @@ std::size_t HistoryChunkRows(std::size_t runs, std::size_t time_count) {
 
 namespace {
 
-void CheckLogged(const StudyPlan& plan, const std::filesystem::path& log_path, const LogIndex& index) {
+// Every run of the plan (or of `only`, a shard's runs) is in the log.
+void CheckLogged(const StudyPlan& plan, const std::filesystem::path& log_path, const LogIndex& index,
+                 std::span<const std::uint64_t> only = {}) {
   const std::size_t n = plan.runs.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (index.offset_of_run.size() != n || index.offset_of_run[i] < 0) {
+  const std::size_t count = only.empty() ? n : only.size();
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = only.empty() ? k : only[k];
+    if (index.offset_of_run.size() != n || i >= n || index.offset_of_run[i] < 0) {
       throw std::runtime_error(log_path.string() + ": run " + std::to_string(i) + " is not logged");
     }
   }
@@ -559,6 +591,52 @@ void WriteResultsFile(const std::filesystem::path& path, const StudyPlan& plan, 
   WriteFlows(file, plan, index, scales, layout);
   WriteBuildAttributes(file);
   for (const auto& attribute : kStudyAttributes) WriteFieldAttribute(file, attribute.name, attribute.value(plan, info));
+  Check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush " + path.string());
+}
+
+void WriteShardResultsFile(const std::filesystem::path& path, const StudyPlan& plan, const std::filesystem::path& log_path,
+                           const LogIndex& index, const ResultsFileInfo& info, const ShardRecord& shard) {
+  if (!std::is_sorted(shard.runs.begin(), shard.runs.end()) ||
+      std::adjacent_find(shard.runs.begin(), shard.runs.end()) != shard.runs.end()) {
+    throw std::logic_error("a shard's runs must be ascending and distinct");
+  }
+  CheckLogged(plan, log_path, index, shard.runs);
+  const h5::QuietErrorStack quiet;
+  Layout layout;
+  layout.runs = shard.runs.size();
+  layout.plan_runs = shard.runs;
+  layout.time_count = plan.time_count;
+  layout.output_interval_s = plan.output_interval_s;
+  layout.flow_of_group.assign(plan.flows.size(), -1);
+  layout.runs_of_group.assign(plan.flows.size(), 0);
+  for (const std::uint64_t id : shard.runs) {
+    const PlannedRun& run = plan.runs.at(id);
+    if (run.valid) ++layout.runs_of_group.at(static_cast<std::size_t>(run.flow_index));
+  }
+  for (std::size_t g = 0; g < plan.flows.size(); ++g) {
+    if (layout.runs_of_group[g] == 0) continue;
+    layout.flow_of_group[g] = static_cast<std::int64_t>(layout.flow_id_of_row.size());
+    layout.flow_id_of_row.push_back(static_cast<std::int64_t>(g));
+  }
+  layout.flows = layout.flow_id_of_row.size();
+  Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create " + path.string());
+  const DimensionScales scales = WriteDimensionScales(file, layout);
+  WriteRunsAndHistory(file, plan, log_path, index, scales, layout);
+  WriteInputs(file, plan, scales, layout);
+  WriteFlows(file, plan, index, scales, layout);
+  WriteBuildAttributes(file);
+  for (const auto& attribute : kStudyAttributes) {
+    if (std::string(attribute.name) == "run_count") h5::WriteAttribute(file, attribute.name, static_cast<std::int64_t>(layout.runs));
+    else WriteFieldAttribute(file, attribute.name, attribute.value(plan, info));
+  }
+  Handle record = Group(file, kShardGroup);
+  h5::WriteAttribute(record, "shard", shard.shard);
+  h5::WriteAttribute(record, "shard_count", shard.shard_count);
+  h5::WriteAttribute(record, "source", shard.source);
+  h5::WriteAttribute(record, "partition_hash", HexOf(shard.partition_hash));
+  h5::WriteAttribute(record, "partition_rule", shard.partition_rule);
+  h5::WriteAttribute(record, "study_run_count", static_cast<std::int64_t>(plan.runs.size()));
+  h5::WriteAttribute(record, "study_flow_count", static_cast<std::int64_t>(plan.flows.size()));
   Check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush " + path.string());
 }
 

@@ -10,8 +10,10 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "sweep/completion_log.hpp"
+#include "sweep/hdf5_handles.hpp"
 #include "sweep/planner.hpp"
 #include "sweep/result_fields.hpp"
 
@@ -40,6 +42,27 @@ void WriteBuildAttributes(hid_t file);
 /// Throws std::runtime_error if a run is missing from the log or HDF5 fails.
 void WriteResultsFile(const std::filesystem::path& path, const StudyPlan& plan, const std::filesystem::path& log_path,
                       const LogIndex& index, const ResultsFileInfo& info);
+
+/// The group a shard's file has and a single machine's has not (results_schema/hdf5_layout.md,
+/// "Shards"): which shard of which partition, and how it was chosen.
+inline constexpr const char* kShardGroup = "shard";
+
+struct ShardRecord {
+  std::int64_t shard = 1;        ///< K of K/N, from 1
+  std::int64_t shard_count = 1;  ///< N
+  std::string source;            ///< what chose the shard: "--shard 2/4", "SLURM_ARRAY_TASK_ID=5 (...)", ...
+  std::uint64_t partition_hash = 0;  ///< sweep/shard_partition.hpp
+  std::string partition_rule;
+  std::vector<std::uint64_t> runs;  ///< the shard's study run ids, ascending
+};
+
+/// Writes `path` (overwriting it) as WriteResultsFile does, with only the shard's runs: its rows of
+/// /runs, /inputs and /history in run order, the `run` scale holding their study run ids; /flows
+/// the flows of its runs, the `flow` scale holding their study flow indices (which /runs/flow_index
+/// holds too), run_count their runs in this shard; the root run_count the shard's runs; and the
+/// group /shard. Throws as WriteResultsFile.
+void WriteShardResultsFile(const std::filesystem::path& path, const StudyPlan& plan, const std::filesystem::path& log_path,
+                           const LogIndex& index, const ResultsFileInfo& info, const ShardRecord& shard);
 
 /// What a refinement round (`storesep refine`) records of itself in /refinements/round_N besides
 /// its plan's spec, hash and run range (results_schema/hdf5_layout.md, "/refinements").
@@ -72,6 +95,11 @@ void AppendResultsFile(const std::filesystem::path& path, const std::filesystem:
 /// Adds the attribute boundary_after_json to /refinements/round_N of `path` (the round's file
 /// before its rename: the boundary after the round is computed from the file itself).
 void WriteRefinementOutcome(const std::filesystem::path& path, std::int64_t round, const std::string& boundary_after_json);
+
+/// Creates a 1-D (run or flow) or 2-D (run, time) dataset as the study writer does: its chunks, shuffle +
+/// gzip for numbers (not strings), NaN fill for floats and the `units` attribute (`storesep merge`).
+h5::Handle CreateResultsDataset(hid_t parent, const std::string& name, hid_t file_type, const std::vector<hsize_t>& dims,
+                                const std::string& units);
 
 /// Rows per chunk of the (run, time) datasets: 64 runs, widened or narrowed to keep a chunk
 /// within 64 KiB-1 MiB where the run count allows.

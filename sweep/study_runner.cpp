@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "sweep/completion_log.hpp"
+#include "sweep/hashing.hpp"
 
 namespace storesep::sweep {
 namespace {
@@ -65,15 +66,25 @@ StudyOutcome RunLoggedStudy(const StudyPlan& plan, const std::filesystem::path& 
                             const std::filesystem::path& log_path, const std::filesystem::path& temporary,
                             const StudyOptions& options, const std::function<void(const std::filesystem::path&, const LogIndex&)>& write) {
   StudyOutcome outcome;
-  outcome.runs = plan.runs.size();
+  const ShardRecord* shard = options.shard ? &*options.shard : nullptr;
+  outcome.runs = shard ? shard->runs.size() : plan.runs.size();
   const RecordBounds bounds = RecordBoundsOf(plan.time_count, plan.spec.outputs.channels);
+  std::uint64_t log_hash = plan.spec_hash;
+  if (shard) {
+    log_hash = HashString("shard " + std::to_string(shard->shard) + "/" + std::to_string(shard->shard_count), log_hash);
+    if (!shard->runs.empty()) log_hash = HashBytes(shard->runs.data(), shard->runs.size() * sizeof(std::uint64_t), log_hash);
+  }
   try {
-    CompletionLog log(log_path, plan.spec_hash, plan.runs.size(), bounds);
-    std::vector<bool> done(plan.runs.size(), false);
-    for (std::size_t i = 0; i < done.size(); ++i) done[i] = log.Existing().offset_of_run[i] >= 0;
+    CompletionLog log(log_path, log_hash, plan.runs.size(), bounds);
+    // The runs of other shards count as done: the executor skips them (and their flows).
+    std::vector<bool> done(plan.runs.size(), shard != nullptr);
+    if (shard) {
+      for (const std::uint64_t id : shard->runs) done.at(id) = false;
+    }
+    for (std::size_t i = 0; i < done.size(); ++i) done[i] = done[i] || log.Existing().offset_of_run[i] >= 0;
     outcome.resumed = log.Existing().logged;
     std::optional<ProgressMeter> meter;
-    if (options.progress) meter.emplace(*options.progress, options.progress_terminal, plan.runs.size(), outcome.resumed);
+    if (options.progress) meter.emplace(*options.progress, options.progress_terminal, outcome.runs, outcome.resumed);
     LogSink sink(log, plan.spec.outputs.channels);
     ExecutorOptions executor;
     executor.threads = options.threads;
@@ -89,7 +100,7 @@ StudyOutcome RunLoggedStudy(const StudyPlan& plan, const std::filesystem::path& 
     const auto kept = IndexCompletionLog(log_path, bounds);
     const std::size_t logged = kept ? kept->logged : 0;
     throw StudyEnvironmentError(std::string(error.what()) + "; the sweep stopped: " + std::to_string(logged) + " of " +
-                                std::to_string(plan.runs.size()) + " runs are logged in " + log_path.string() +
+                                std::to_string(outcome.runs) + " runs are logged in " + log_path.string() +
                                 "; free space and run the same sweep again to resume");
   }
   const auto index = IndexCompletionLog(log_path, bounds);
@@ -105,7 +116,7 @@ StudyOutcome RunLoggedStudy(const StudyPlan& plan, const std::filesystem::path& 
   for (const auto& [flow_index, flow] : index->flows) {
     if (flow.supercritical) outcome.supercritical_flows.push_back(flow);
   }
-  if (index->logged < plan.runs.size()) return outcome;
+  if (index->logged < outcome.runs) return outcome;
   // A failure here (a full disk, an unwritable folder) is the environment's: the log is complete
   // and kept, so running the same sweep again only writes the file.
   try {
@@ -133,7 +144,8 @@ StudyOutcome RunStudy(const StudyPlan& plan, const std::filesystem::path& output
     throw std::runtime_error(output.string() + " exists (a finished study); remove it to run again");
   }
   return RunLoggedStudy(plan, output, log_path, TemporaryPathOf(output), options, [&](const std::filesystem::path& temporary, const LogIndex& index) {
-    WriteResultsFile(temporary, plan, log_path, index, options.info);
+    if (options.shard) WriteShardResultsFile(temporary, plan, log_path, index, options.info, *options.shard);
+    else WriteResultsFile(temporary, plan, log_path, index, options.info);
   });
 }
 

@@ -32,10 +32,14 @@ struct StudyOptions {
   bool progress_terminal = false;
   /// Stop after this many runs without writing the results file (tests of interruption).
   std::optional<std::size_t> max_runs;
+  /// Run only the shard's runs (sweep/shard_partition.hpp): the log and the file hold them alone,
+  /// the file is written by WriteShardResultsFile. The log's header carries a hash of the spec and
+  /// the shard's runs, so a log of another shard or partition is refused like one of another spec.
+  std::optional<ShardRecord> shard;
 };
 
 struct StudyOutcome {
-  std::size_t runs = 0;
+  std::size_t runs = 0;          ///< of the study, or of the shard
   std::size_t resumed = 0;       ///< runs found in the log at start
   std::size_t executed = 0;      ///< outcomes recorded by this call
   std::size_t failed = 0;        ///< failed runs of the whole study (logged ones included)

@@ -15,6 +15,12 @@ storesep_add_test(NAME sweep_planner_test
   LIBS storesep::sweep
   LABELS unit)
 
+# Issue 18: the shard partition (exact cover for N = 1..7, determinism, split rule, Graham's bound).
+storesep_add_test(NAME sweep_shard_partition_test
+  SOURCES shard_partition_test.cpp
+  LIBS storesep::sweep
+  LABELS unit)
+
 storesep_add_test(NAME sweep_designs_test
   SOURCES designs_test.cpp
   LIBS storesep::sweep

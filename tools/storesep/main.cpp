@@ -103,12 +103,19 @@ int main(int argc, char** argv) {
   plan->add_flag("--json", plan_request.json, "Print the plan as one JSON object");
   plan->add_option("--threads", plan_request.threads, "Worker threads the estimate assumes; 0: all cores")->capture_default_str();
   plan->add_flag("--no-estimate", plan_no_estimate, "Skip the calibration runs behind the duration estimate");
+  plan->add_option("--shards", plan_request.shards, "Print the partition over N shards (sweep --shard K/N) and each shard's estimate")
+      ->check(CLI::PositiveNumber);
 
   storesep::cli::SweepRequest sweep_request;
   CLI::App* sweep = app.add_subcommand("sweep", "Run a study (or resume an interrupted one) into an HDF5 file");
   sweep->add_option("spec", sweep_request.spec_file, "Study spec JSON file")->required();
   CLI::Option* sweep_output = sweep->add_option("-o,--output", sweep_request.output, "Results file (.h5)")->required();
-  sweep->add_option("--threads", sweep_request.threads, "Worker threads; 0: all cores")->capture_default_str();
+  sweep->add_option("--threads", sweep_request.threads,
+                    "Worker threads; 0: the CPUs granted (SLURM_CPUS_PER_TASK, else the affinity mask)")
+      ->capture_default_str();
+  sweep->add_option("--shard", sweep_request.shard,
+                    "Run shard K of N (K from 1) into OUT.shard-K-of-N.h5; default: from a Slurm job array or an MPI "
+                    "launcher's rank and size, if any");
 
   storesep::cli::RerunRequest rerun_request;
   CLI::App* rerun = app.add_subcommand("rerun", "Reproduce one run of a finished study from its results file");

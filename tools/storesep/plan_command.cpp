@@ -1,6 +1,8 @@
 #include "tools/storesep/plan_command.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <ostream>
 
@@ -9,6 +11,7 @@
 #include "sweep/designs.hpp"
 #include "sweep/hashing.hpp"
 #include "sweep/planner.hpp"
+#include "sweep/shard_partition.hpp"
 #include "sweep/study_estimate.hpp"
 #include "tools/storesep/exit_codes.hpp"
 #include "tools/storesep/sweep_command.hpp"
@@ -51,6 +54,65 @@ void StreamArray(std::ostream& out, const char* key, std::size_t count, const Ro
   for (std::size_t i = 0; i < count; ++i) out << (i ? ",\n    " : "\n    ") << row_at(i).dump();
   out << (count ? "\n  ]" : "]");
 }
+// A shard's estimated wall time: the calibrated build and trajectory times over its flows and runs
+// (the partition itself uses the fixed ratio of ShardCostModel, so that it never depends on timing).
+double ShardSeconds(const sweep::Shard& shard, const sweep::StudyEstimate& estimate) {
+  return (static_cast<double>(shard.flows.size()) * estimate.flow_build_s +
+          static_cast<double>(shard.valid_runs) * estimate.trajectory_s) /
+         std::max(1, estimate.threads);
+}
+
+nlohmann::json PartitionJson(const sweep::StudyPlan& plan, const sweep::ShardPartition& partition,
+                             const std::optional<sweep::StudyEstimate>& estimate) {
+  nlohmann::json shards = nlohmann::json::array();
+  for (std::size_t s = 0; s < partition.shards.size(); ++s) {
+    const sweep::Shard& shard = partition.shards[s];
+    nlohmann::json flows = nlohmann::json::array();
+    for (std::size_t f : shard.flows) flows.push_back(sweep::HexOf(plan.flows[f].cache_key));
+    nlohmann::json row = {{"shard", s + 1}, {"runs", shard.runs.size()}, {"invalid_runs", shard.invalid_runs},
+                          {"flows", flows}, {"flow_indices", shard.flows}, {"cost_runs", shard.cost},
+                          {"run_ranges", sweep::RunRangesText(shard.runs, std::numeric_limits<std::size_t>::max())}};
+    if (estimate && !estimate->calibration_runs.empty()) row["estimated_s"] = ShardSeconds(shard, *estimate);
+    shards.push_back(row);
+  }
+  nlohmann::json split = nlohmann::json::array();
+  for (const sweep::SplitFlow& flow : partition.split_flows) {
+    split.push_back({{"flow_index", flow.flow}, {"cache_key", sweep::HexOf(plan.flows[flow.flow].cache_key)},
+                     {"shards", flow.shards}, {"runs", flow.runs}});
+  }
+  return {{"shard_count", partition.shard_count}, {"rule", sweep::PartitionRuleText(partition.model)},
+          {"share_runs", partition.share}, {"partition_hash", sweep::HexOf(partition.hash)}, {"shards", shards},
+          {"split_flows", split}};
+}
+
+void PrintPartition(std::ostream& out, const sweep::StudyPlan& plan, const sweep::ShardPartition& partition,
+                    const std::optional<sweep::StudyEstimate>& estimate) {
+  out << partition.shard_count << " shards (partition " << sweep::HexOf(partition.hash)
+      << "): " << sweep::PartitionRuleText(partition.model) << '\n';
+  for (std::size_t s = 0; s < partition.shards.size(); ++s) {
+    const sweep::Shard& shard = partition.shards[s];
+    char line[160];
+    std::snprintf(line, sizeof line, "shard %zu/%zu: %zu runs (%zu invalid), %zu AirframeFlows, cost %.6g trajectories",
+                  s + 1, partition.shard_count, shard.runs.size(), shard.invalid_runs, shard.flows.size(), shard.cost);
+    out << line;
+    if (estimate && !estimate->calibration_runs.empty()) {
+      std::snprintf(line, sizeof line, ", about %.0f s on %d threads", ShardSeconds(shard, *estimate), estimate->threads);
+      out << line;
+    }
+    out << "; runs " << (shard.runs.empty() ? std::string("none") : sweep::RunRangesText(shard.runs)) << '\n';
+  }
+  for (const sweep::SplitFlow& flow : partition.split_flows) {
+    const sweep::FlowGroup& group = plan.flows[flow.flow];
+    out << "split: flow " << flow.flow << " (" << sweep::HexOf(group.cache_key) << ", Mach " << group.mach << ", alpha "
+        << group.alpha_deg << " deg, " << group.runs.size() << " runs) costs more than the share of "
+        << partition.share << " trajectories: " << flow.shards.size() << " pieces of consecutive runs on shards";
+    for (std::size_t k = 0; k < flow.shards.size(); ++k) {
+      out << (k ? ", " : " ") << flow.shards[k] << " (" << flow.runs[k] << " runs)";
+    }
+    out << ", each building the flow\n";
+  }
+}
+
 }  // namespace
 
 int RunPlan(const PlanRequest& request, std::ostream& out, std::ostream& err) {
@@ -75,6 +137,8 @@ int RunPlan(const PlanRequest& request, std::ostream& out, std::ostream& err) {
     return kExitInvalidInput;
   }
   const sweep::StudyPlan& plan = *planned;
+  std::optional<sweep::ShardPartition> partition;
+  if (request.shards > 0) partition = sweep::PartitionStudy(plan, request.shards);
   std::optional<sweep::StudyEstimate> estimate;
   if (request.estimate) estimate = sweep::EstimateStudyDuration(plan, CliRunFunction(), sweep::BuildAirframeFlow, request.threads);
   if (request.json) {
@@ -94,6 +158,7 @@ int RunPlan(const PlanRequest& request, std::ostream& out, std::ostream& err) {
                             {"units", p.unit}});
     }
     document["parameters"] = parameters;
+    if (partition) document["partition"] = PartitionJson(plan, *partition, estimate);
     if (estimate) {
       document["estimate"] = {{"calibration_runs", estimate->calibration_runs},
                               {"flow_build_s", estimate->flow_build_s},
@@ -140,6 +205,7 @@ int RunPlan(const PlanRequest& request, std::ostream& out, std::ostream& err) {
   } else if (estimate) {
     out << "estimate: none (no valid run to calibrate on)\n";
   }
+  if (partition) PrintPartition(out, plan, *partition, estimate);
   return kExitOk;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
-// `storesep sweep SPEC -o OUT.h5 [--threads N]`: runs a study (or resumes an interrupted one of
-// the same spec) and writes its HDF5 results.
+// `storesep sweep SPEC -o OUT.h5 [--threads N] [--shard K/N]`: runs a study (or resumes an
+// interrupted one of the same spec) and writes its HDF5 results. A shard (--shard, or a Slurm job
+// array or MPI launcher found in the environment: sweep/shard_environment.hpp) runs its part of the
+// partition (sweep/shard_partition.hpp) into OUT.shard-K-of-N.h5; `storesep merge` joins them.
 
 #include <iosfwd>
 #include <string>
@@ -12,7 +14,8 @@ namespace storesep::cli {
 struct SweepRequest {
   std::string spec_file;
   std::string output;
-  int threads = 0;  ///< 0: all cores
+  int threads = 0;  ///< 0: the CPUs granted (SLURM_CPUS_PER_TASK, the affinity mask)
+  std::string shard;  ///< "K/N"; empty: from the environment, if any
 };
 
 /// The trajectory the CLI runs: trajectory::SimulateTrajectory with one workspace per worker
