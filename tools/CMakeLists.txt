@@ -4,6 +4,7 @@ add_library(storesep_cli
   storesep/display_units.cpp
   storesep/envelope_command.cpp
   storesep/exit_codes.cpp
+  storesep/merge_command.cpp
   storesep/plan_command.cpp
   storesep/points_csv.cpp
   storesep/refine_command.cpp

@@ -15,6 +15,9 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitInternalError = 1;
 inline constexpr int kExitInvalidInput = 2;
 inline constexpr int kExitRunsFailed = 3;
+/// The same status for a study that is not complete: `merge --allow-partial` wrote a file with runs
+/// missing, `status` found runs not yet done (a failed run counts as done).
+inline constexpr int kExitIncomplete = kExitRunsFailed;
 inline constexpr int kExitNotReproduced = 4;
 
 struct ExitCodeDefinition {

@@ -15,6 +15,7 @@
 #include "tools/storesep/envelope_command.hpp"
 #include "tools/storesep/refine_command.hpp"
 #include "tools/storesep/exit_codes.hpp"
+#include "tools/storesep/merge_command.hpp"
 #include "tools/storesep/plan_command.hpp"
 #include "tools/storesep/report_command.hpp"
 #include "tools/storesep/schema_command.hpp"
@@ -117,6 +118,13 @@ int main(int argc, char** argv) {
                     "Run shard K of N (K from 1) into OUT.shard-K-of-N.h5; default: from a Slurm job array or an MPI "
                     "launcher's rank and size, if any");
 
+  storesep::cli::MergeRequest merge_request;
+  CLI::App* merge = app.add_subcommand("merge", "Join the shard files of one study (sweep --shard) into the file one machine writes");
+  merge->add_option("shards", merge_request.shard_files, "Shard files OUT.shard-K-of-N.h5")->required();
+  CLI::Option* merge_output = merge->add_option("-o,--output", merge_request.output, "Merged results file (.h5)")->required();
+  merge->add_flag("--allow-partial", merge_request.allow_partial,
+                  "Write the runs present when some are missing, list the missing ones and exit 3");
+
   storesep::cli::RerunRequest rerun_request;
   CLI::App* rerun = app.add_subcommand("rerun", "Reproduce one run of a finished study from its results file");
   rerun->add_option("results", rerun_request.results_file, "Study results file (.h5) written by storesep sweep")->required();
@@ -214,7 +222,8 @@ int main(int argc, char** argv) {
   }
   if (RefuseEmptyOutput(run, run_output, run_request.output_file) ||
       RefuseEmptyOutput(sweep, sweep_output, sweep_request.output) ||
-      RefuseEmptyOutput(rerun, rerun_output, rerun_request.output_file)) {
+      RefuseEmptyOutput(rerun, rerun_output, rerun_request.output_file) ||
+      RefuseEmptyOutput(merge, merge_output, merge_request.output)) {
     return storesep::cli::kExitInvalidInput;
   }
 
@@ -225,6 +234,7 @@ int main(int argc, char** argv) {
       return storesep::cli::RunPlan(plan_request, std::cout, std::cerr);
     }
     if (*sweep) return storesep::cli::RunSweep(sweep_request, std::cout, std::cerr, isatty(STDERR_FILENO) != 0);
+    if (*merge) return storesep::cli::RunMerge(merge_request, std::cout, std::cerr);
     if (*run) {
       run_request.units = storesep::cli::ParseDisplayUnits(run_units);
       return storesep::cli::RunTrajectory(run_request, std::cout, std::cerr);
