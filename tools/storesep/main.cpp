@@ -15,6 +15,7 @@
 #include "tools/storesep/envelope_command.hpp"
 #include "tools/storesep/refine_command.hpp"
 #include "tools/storesep/exit_codes.hpp"
+#include "tools/storesep/merge_command.hpp"
 #include "tools/storesep/plan_command.hpp"
 #include "tools/storesep/report_command.hpp"
 #include "tools/storesep/schema_command.hpp"
@@ -103,12 +104,26 @@ int main(int argc, char** argv) {
   plan->add_flag("--json", plan_request.json, "Print the plan as one JSON object");
   plan->add_option("--threads", plan_request.threads, "Worker threads the estimate assumes; 0: all cores")->capture_default_str();
   plan->add_flag("--no-estimate", plan_no_estimate, "Skip the calibration runs behind the duration estimate");
+  plan->add_option("--shards", plan_request.shards, "Print the partition over N shards (sweep --shard K/N) and each shard's estimate")
+      ->check(CLI::PositiveNumber);
 
   storesep::cli::SweepRequest sweep_request;
   CLI::App* sweep = app.add_subcommand("sweep", "Run a study (or resume an interrupted one) into an HDF5 file");
   sweep->add_option("spec", sweep_request.spec_file, "Study spec JSON file")->required();
   CLI::Option* sweep_output = sweep->add_option("-o,--output", sweep_request.output, "Results file (.h5)")->required();
-  sweep->add_option("--threads", sweep_request.threads, "Worker threads; 0: all cores")->capture_default_str();
+  sweep->add_option("--threads", sweep_request.threads,
+                    "Worker threads; 0: the CPUs granted (SLURM_CPUS_PER_TASK, else the affinity mask)")
+      ->capture_default_str();
+  sweep->add_option("--shard", sweep_request.shard,
+                    "Run shard K of N (K from 1) into OUT.shard-K-of-N.h5; default: from a Slurm job array or an MPI "
+                    "launcher's rank and size, if any");
+
+  storesep::cli::MergeRequest merge_request;
+  CLI::App* merge = app.add_subcommand("merge", "Join the shard files of one study (sweep --shard) into the file one machine writes");
+  merge->add_option("shards", merge_request.shard_files, "Shard files OUT.shard-K-of-N.h5")->required();
+  CLI::Option* merge_output = merge->add_option("-o,--output", merge_request.output, "Merged results file (.h5)")->required();
+  merge->add_flag("--allow-partial", merge_request.allow_partial,
+                  "Write the runs present when some are missing, list the missing ones and exit 3");
 
   storesep::cli::RerunRequest rerun_request;
   CLI::App* rerun = app.add_subcommand("rerun", "Reproduce one run of a finished study from its results file");
@@ -207,7 +222,8 @@ int main(int argc, char** argv) {
   }
   if (RefuseEmptyOutput(run, run_output, run_request.output_file) ||
       RefuseEmptyOutput(sweep, sweep_output, sweep_request.output) ||
-      RefuseEmptyOutput(rerun, rerun_output, rerun_request.output_file)) {
+      RefuseEmptyOutput(rerun, rerun_output, rerun_request.output_file) ||
+      RefuseEmptyOutput(merge, merge_output, merge_request.output)) {
     return storesep::cli::kExitInvalidInput;
   }
 
@@ -218,6 +234,7 @@ int main(int argc, char** argv) {
       return storesep::cli::RunPlan(plan_request, std::cout, std::cerr);
     }
     if (*sweep) return storesep::cli::RunSweep(sweep_request, std::cout, std::cerr, isatty(STDERR_FILENO) != 0);
+    if (*merge) return storesep::cli::RunMerge(merge_request, std::cout, std::cerr);
     if (*run) {
       run_request.units = storesep::cli::ParseDisplayUnits(run_units);
       return storesep::cli::RunTrajectory(run_request, std::cout, std::cerr);
