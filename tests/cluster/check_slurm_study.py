@@ -3,7 +3,8 @@
 user submits (tools/slurm/submit_study.sh: study_array.sbatch as a 2-task job array, then
 study_merge.sbatch with --dependency=afterok on it):
 - both array tasks and the merge job complete, within a bounded time;
-- each task wrote its own shard, out.shard-K-of-2.h5, holding some but not all of the runs;
+- each task wrote its own shard, out.shard-K-of-2.h5, holding some but not all of the runs, and
+  its log names the variable it took the shard from (SLURM_ARRAY_TASK_ID=K);
 - the merged out.h5 equals a single-machine `storesep sweep SPEC -o single.h5 --threads 2`
   value for value: every dataset of /runs, /inputs, /history, /flows and the dimension scales
   /run, /time, /flow (same names, dtype, shape, `units`, values; NaN where NaN), and the root
@@ -143,10 +144,15 @@ try:
             states = cluster.wait_for_jobs([fields["array_job"], fields["merge_job"]], timeout_s=300)
             check(len(states) == SHARDS + 1, f"expected {SHARDS} array tasks and the merge job, scontrol shows {states}")
         finally:
-            job_logs = sorted(n for n in os.listdir(jobs_dir) if n.endswith(".out"))
-            for name in job_logs:
+            job_logs = {}
+            for name in sorted(n for n in os.listdir(jobs_dir) if n.endswith(".out")):
                 with open(os.path.join(jobs_dir, name), errors="replace") as f:
-                    print(f"--- {name} ---\n{f.read()}", end="")
+                    job_logs[name] = f.read()
+                print(f"--- {name} ---\n{job_logs[name]}", end="")
+        # The sweep says which variable gave it its shard (issue 18).
+        for k in range(1, SHARDS + 1):
+            log = job_logs.get(f"storesep-shard-{fields['array_job']}_{k}.out", "")
+            check(f"SLURM_ARRAY_TASK_ID={k}" in log, f"array task {k}'s log does not name SLURM_ARRAY_TASK_ID={k}")
 except Unavailable as reason:
     print(f"SKIPPED: the single-node Slurm cluster cannot start here: {reason}")
     sys.exit(SKIP)

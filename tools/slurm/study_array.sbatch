@@ -16,9 +16,10 @@ if [ $# -lt 2 ] || [ -z "${SLURM_ARRAY_TASK_ID:-}" ]; then
 fi
 spec=$1 out=$2
 shift 2
-# The pool gets the CPUs Slurm granted this task, not the node's core count.
+# Without --threads the pool gets the CPUs Slurm granted this task (SLURM_CPUS_PER_TASK, else the
+# affinity mask), not the node's core count.
 status=0
-"${STORESEP:-storesep}" sweep "$spec" -o "$out" --threads "${SLURM_CPUS_PER_TASK:-1}" "$@" || status=$?
+"${STORESEP:-storesep}" sweep "$spec" -o "$out" "$@" || status=$?
 if [ "$status" -eq 3 ]; then
   # Exit 3: every run of the shard was computed and written, some did not finish (non-finite state,
   # integrator gave up). Those are results (status and message per run), so the shard counts as done
