@@ -36,7 +36,7 @@ SKIP = 77  # CTest SKIP_RETURN_CODE of the cluster tests
 TIME_SCALE = float(os.environ.get("STORESEP_TEST_TIMEOUT_SCALE", "1"))
 STOP_GRACE_S = 10.0
 DAEMONS = ("munged", "mungekey", "slurmctld", "slurmd")
-CLIENTS = ("sbatch", "squeue", "scontrol", "scancel", "sinfo")
+CLIENTS = ("munge", "unmunge", "sbatch", "squeue", "scontrol", "scancel", "sinfo")
 
 
 class Unavailable(Exception):
@@ -108,8 +108,9 @@ class SlurmCluster:
         return False
 
     def _catch_signals(self):
-        # CTest ends a test that timed out with SIGTERM on some platforms, a user with Ctrl-C:
-        # turn both into an exception so the finally blocks stop the daemons.
+        # SIGTERM or SIGHUP (kill, a closed terminal) becomes an exception like Ctrl-C's, so the
+        # finally blocks stop the daemons. (A CTest timeout ends the test's whole process tree, these
+        # daemons with it: they are its children; none was left after a 15 s timeout here.)
         def handler(signum, _frame):
             raise KeyboardInterrupt(f"signal {signum}")
         for signum in (signal.SIGTERM, signal.SIGHUP):
