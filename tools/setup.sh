@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-jsonschema python3-numpy python3-h5py python3-matplotlib python3-pandas
   chromium  # headless, for the test that renders `storesep report`'s page (tools_report_html)
+  openmpi-bin  # mpirun, for the test that runs a study as MPI-launched shards (sweep_cli_shards_mpirun)
 )
 missing=()
 for package in "${packages[@]}"; do

@@ -145,3 +145,19 @@ storesep_add_test(NAME sweep_refinement_round_test
   SOURCES refinement_round_test.cpp free_fall_run.cpp
   LIBS storesep::sweep
   LABELS end_to_end)
+
+# Issue 18: a study as shards, merged, equals a --threads 2 sweep value for value (tests/sweep/
+# check_shard_merge.py). mpirun: `mpirun --oversubscribe --allow-run-as-root -np 2 storesep sweep`
+# (the ranks take their shard from OMPI_COMM_WORLD_RANK/SIZE), skipped (77) without Debian's
+# openmpi-bin. local: three shards from a job array's variables (min 3, step 2), merge's refusals.
+foreach(mode mpirun local)
+  set(shard_mode ${mode})
+  if(mode STREQUAL "mpirun")
+    set(shard_mode mpi)
+  endif()
+  add_test(NAME sweep_cli_shards_${mode}
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/sweep/check_shard_merge.py ${shard_mode} $<TARGET_FILE:storesep>
+            ${PROJECT_SOURCE_DIR}/configs/studies/smoke_study.json ${CMAKE_CURRENT_BINARY_DIR}/scratch/shards_${mode})
+  set_tests_properties(sweep_cli_shards_${mode} PROPERTIES LABELS end_to_end SKIP_RETURN_CODE 77)
+  storesep_test_timeout(sweep_cli_shards_${mode} 600)
+endforeach()
