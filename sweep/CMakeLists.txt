@@ -29,6 +29,7 @@ add_library(storesep_sweep
   study_runner.cpp
   study_estimate.cpp
   study_spec.cpp
+  study_status.cpp
 )
 add_library(storesep::sweep ALIAS storesep_sweep)
 target_include_directories(storesep_sweep SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})

@@ -3,12 +3,14 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <fstream>
 #include <functional>
 #include <stdexcept>
 
 #include "sweep/completion_log.hpp"
 #include "sweep/hashing.hpp"
+#include "sweep/study_status.hpp"
 
 namespace storesep::sweep {
 namespace {
@@ -64,7 +66,8 @@ namespace {
 // a sweep and a refinement round share.
 StudyOutcome RunLoggedStudy(const StudyPlan& plan, const std::filesystem::path& output,
                             const std::filesystem::path& log_path, const std::filesystem::path& temporary,
-                            const StudyOptions& options, const std::function<void(const std::filesystem::path&, const LogIndex&)>& write) {
+                            const StudyOptions& options, const std::function<void(const std::filesystem::path&, const LogIndex&)>& write,
+                            const std::filesystem::path& progress_path = {}) {
   StudyOutcome outcome;
   const ShardRecord* shard = options.shard ? &*options.shard : nullptr;
   outcome.runs = shard ? shard->runs.size() : plan.runs.size();
@@ -83,6 +86,19 @@ StudyOutcome RunLoggedStudy(const StudyPlan& plan, const std::filesystem::path& 
     }
     for (std::size_t i = 0; i < done.size(); ++i) done[i] = done[i] || log.Existing().offset_of_run[i] >= 0;
     outcome.resumed = log.Existing().logged;
+    if (!progress_path.empty()) {
+      // For `storesep status`: what the log does not say (sweep/study_status.hpp).
+      (void)WriteProgressRecord(progress_path,
+                          {.spec_hash = HexOf(plan.spec_hash),
+                           .runs = outcome.runs,
+                           .study_runs = plan.runs.size(),
+                           .shard = shard ? shard->shard : 0,
+                           .shard_count = shard ? shard->shard_count : 0,
+                           .time_count = plan.time_count,
+                           .channels = plan.spec.outputs.channels,
+                           .started_unix_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(),
+                           .resumed = outcome.resumed});
+    }
     std::optional<ProgressMeter> meter;
     if (options.progress) meter.emplace(*options.progress, options.progress_terminal, outcome.runs, outcome.resumed);
     LogSink sink(log, plan.spec.outputs.channels);
@@ -132,6 +148,10 @@ StudyOutcome RunLoggedStudy(const StudyPlan& plan, const std::filesystem::path& 
   }
   SyncFile(output.has_parent_path() ? output.parent_path() : std::filesystem::path("."));
   std::filesystem::remove(log_path);
+  if (!progress_path.empty()) {
+    std::error_code ignored;
+    std::filesystem::remove(progress_path, ignored);
+  }
   outcome.complete = true;
   return outcome;
 }
@@ -146,7 +166,7 @@ StudyOutcome RunStudy(const StudyPlan& plan, const std::filesystem::path& output
   return RunLoggedStudy(plan, output, log_path, TemporaryPathOf(output), options, [&](const std::filesystem::path& temporary, const LogIndex& index) {
     if (options.shard) WriteShardResultsFile(temporary, plan, log_path, index, options.info, *options.shard);
     else WriteResultsFile(temporary, plan, log_path, index, options.info);
-  });
+  }, ProgressPathOf(output));
 }
 
 std::filesystem::path RefinementLogPathOf(const std::filesystem::path& results) { return results.string() + ".refine.log"; }

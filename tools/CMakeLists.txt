@@ -11,6 +11,7 @@ add_library(storesep_cli
   storesep/report_command.cpp
   storesep/rerun_command.cpp
   storesep/schema_command.cpp
+  storesep/status_command.cpp
   storesep/run_command.cpp
   storesep/survey_flow_command.cpp
   storesep/survey_loads_command.cpp

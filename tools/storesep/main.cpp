@@ -19,6 +19,7 @@
 #include "tools/storesep/plan_command.hpp"
 #include "tools/storesep/report_command.hpp"
 #include "tools/storesep/schema_command.hpp"
+#include "tools/storesep/status_command.hpp"
 #include "tools/storesep/rerun_command.hpp"
 #include "tools/storesep/run_command.hpp"
 #include "tools/storesep/survey_flow_command.hpp"
@@ -124,6 +125,12 @@ int main(int argc, char** argv) {
   CLI::Option* merge_output = merge->add_option("-o,--output", merge_request.output, "Merged results file (.h5)")->required();
   merge->add_flag("--allow-partial", merge_request.allow_partial,
                   "Write the runs present when some are missing, list the missing ones and exit 3");
+
+  storesep::cli::StatusRequest status_request;
+  CLI::App* status_command = app.add_subcommand(
+      "status", "Runs done, failed and missing of results files, shard files or studies in progress (OUT.log), and time left");
+  status_command->add_option("files", status_request.files, "OUT.h5 files (or their .log, .tmp, .lock, .progress.json)")->required();
+  status_command->add_flag("--json", status_request.json, "Print one JSON object");
 
   storesep::cli::RerunRequest rerun_request;
   CLI::App* rerun = app.add_subcommand("rerun", "Reproduce one run of a finished study from its results file");
@@ -235,6 +242,7 @@ int main(int argc, char** argv) {
     }
     if (*sweep) return storesep::cli::RunSweep(sweep_request, std::cout, std::cerr, isatty(STDERR_FILENO) != 0);
     if (*merge) return storesep::cli::RunMerge(merge_request, std::cout, std::cerr);
+    if (*status_command) return storesep::cli::RunStatus(status_request, std::cout, std::cerr);
     if (*run) {
       run_request.units = storesep::cli::ParseDisplayUnits(run_units);
       return storesep::cli::RunTrajectory(run_request, std::cout, std::cerr);
