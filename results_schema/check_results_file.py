@@ -323,7 +323,15 @@ def main():
     for scale in ("run", "time", "flow"):
         if scale not in f or not h5py.h5ds.is_scale(f[scale].id):
             fail(f"/{scale} is not a dimension scale")
-    if not np.array_equal(f["run"][:], np.arange(n)):
+    # A shard file (/shard) or a partial merge (/merge complete = 0) holds some of the study's runs:
+    # /run their study ids, ascending; /flow the study flow indices /runs/flow_index refers to.
+    subset = "shard" in f or ("merge" in f and int(f["merge"].attrs["complete"]) == 0)
+    runs_scale = f["run"][:]
+    if subset:
+        study_runs = int((f["shard"] if "shard" in f else f["merge"]).attrs["study_run_count"])
+        if len(runs_scale) != n or np.any(np.diff(runs_scale) <= 0) or (n and (runs_scale[0] < 0 or runs_scale[-1] >= study_runs)):
+            fail("/run of a shard must hold ascending study run ids")
+    elif not np.array_equal(runs_scale, np.arange(n)):
         fail("/run is not 0..n_run-1")
     t = f["time"][:]
     dt = float(f.attrs["output_interval_s"])
@@ -360,7 +368,10 @@ def main():
     if miss is not None and component is not None and np.any(np.isnan(miss) != (component == "")):
         fail("miss_distance_m and miss_component must be set together")
     flow_index = columns["flow_index"]
-    if flow_index is not None and (flow_index.min() < -1 or flow_index.max() >= n_flow):
+    if flow_index is not None and subset:
+        if not set(flow_index[flow_index >= 0].tolist()) <= set(f["flow"][:].tolist()):
+            fail("flow_index of a shard must be one of its /flow scale's study flow indices")
+    elif flow_index is not None and (flow_index.min() < -1 or flow_index.max() >= n_flow):
         fail("flow_index out of range")
     # Inputs: one column per axis and dispersion of the spec.
     inputs = f["inputs"]

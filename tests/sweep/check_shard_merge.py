@@ -9,7 +9,7 @@ dtypes, NaN where NaN, root attributes.
   check_shard_merge.py local STORESEP SPEC SCRATCH_DIR
       three shards from a Slurm job array's variables (task ids 3, 5, 7: SLURM_ARRAY_TASK_MIN 3,
       SLURM_ARRAY_TASK_STEP 2), merged and compared; merge exits 2 with a shard missing and 3 with
-      --allow-partial; `storesep status` says what is done.
+      --allow-partial; `storesep status` of all shards exits 0, of one or of the partial file 3.
   check_shard_merge.py compare A.h5 B.h5
       only the comparison (for other drivers, e.g. the Slurm test).
 """
@@ -155,14 +155,19 @@ def local(storesep, spec, scratch):
     merged = os.path.join(scratch, "merged.h5")
     run([storesep, "merge", *shards, "-o", merged])
     count = compare(merged, single_sweep(storesep, spec, scratch))
-    status_command = [storesep, "status", *shards, "--json"]
-    if os.path.exists(storesep) and "status" in run([storesep, "--help"]).stdout:
-        status = json.loads(run(status_command).stdout)
-        if not status["complete"] or status["missing"] != 0:
-            fail(f"status of every shard: {status}")
-        status = json.loads(run([storesep, "status", shards[0], "--json"], expect=3).stdout)
-        if status["complete"] or status["missing"] == 0:
-            fail(f"status of one shard of three: {status}")
+    status = json.loads(run([storesep, "status", *shards, "--json"]).stdout)
+    if not status["complete"] or status["missing"] != 0 or status["done"] != status["study_runs"]:
+        fail(f"status of every shard: {status}")
+    status = json.loads(run([storesep, "status", shards[0], "--json"], expect=3).stdout)
+    if status["complete"] or status["shards_absent"] != [2, 3] or status["missing"] != status["study_runs"] - status["done"]:
+        fail(f"status of one shard of three: {status}")
+    status = json.loads(run([storesep, "status", partial, "--json"], expect=3).stdout)
+    if status["files"][0]["state"] != "merged_partial" or status["missing"] == 0:
+        fail(f"status of a partial merge: {status}")
+    # The layout checker accepts a shard file, a partial merge and the merged file.
+    checker = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "results_schema", "check_results_file.py")
+    for path in (shards[0], partial, merged):
+        run([sys.executable, checker, path, "--storesep", storesep])
     print(f"OK: three job-array shards merged equal a --threads 2 sweep ({count} datasets)")
 
 
