@@ -509,11 +509,11 @@ namespace {
 
 // Every run of the plan (or of `only`, a shard's runs) is in the log.
 void CheckLogged(const StudyPlan& plan, const std::filesystem::path& log_path, const LogIndex& index,
-                 std::span<const std::uint64_t> only = {}) {
+                 const std::vector<std::uint64_t>* only = nullptr) {
   const std::size_t n = plan.runs.size();
-  const std::size_t count = only.empty() ? n : only.size();
+  const std::size_t count = only ? only->size() : n;
   for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t i = only.empty() ? k : only[k];
+    const std::size_t i = only ? (*only)[k] : k;
     if (index.offset_of_run.size() != n || i >= n || index.offset_of_run[i] < 0) {
       throw std::runtime_error(log_path.string() + ": run " + std::to_string(i) + " is not logged");
     }
@@ -600,7 +600,7 @@ void WriteShardResultsFile(const std::filesystem::path& path, const StudyPlan& p
       std::adjacent_find(shard.runs.begin(), shard.runs.end()) != shard.runs.end()) {
     throw std::logic_error("a shard's runs must be ascending and distinct");
   }
-  CheckLogged(plan, log_path, index, shard.runs);
+  CheckLogged(plan, log_path, index, &shard.runs);
   const h5::QuietErrorStack quiet;
   Layout layout;
   layout.runs = shard.runs.size();

@@ -21,6 +21,11 @@ storesep_add_test(NAME sweep_shard_partition_test
   LIBS storesep::sweep
   LABELS unit)
 
+storesep_add_test(NAME sweep_shard_environment_test
+  SOURCES shard_environment_test.cpp
+  LIBS storesep::sweep
+  LABELS unit)
+
 # Issue 18: shards merged equal a single machine's sweep byte for byte (N = 1..5, split groups);
 # an interrupted shard resumes; merge refuses another spec, duplicated and missing runs.
 storesep_add_test(NAME sweep_shard_merge_test

@@ -101,6 +101,20 @@ TEST(ShardMerge, MergedShardsEqualASingleMachineSweepForOneToFiveShards) {
   EXPECT_TRUE(split_seen);
 }
 
+TEST(ShardMerge, MoreShardsThanPiecesLeaveEmptyShardFilesThatMergeToo) {
+  const auto folder = ScratchFolder("shard_merge_empty");
+  const StudyPlan plan = PlanStudy(SpecOrDie(folder, StudyDocument()));
+  RunStudy(plan, folder / "single.h5", Options(2));
+  // 60 shards: the 24 valid runs one per shard (every flow cut into 6 pieces), the invalid runs 24-47
+  // on shards 25-48 (run mod 60), shards 49-60 empty.
+  const ShardPartition partition = PartitionStudy(plan, 60);
+  EXPECT_TRUE(partition.shards[59].runs.empty());
+  const auto files = RunShards(plan, 60, folder);
+  const MergeReport report = MergeShardFiles(files, folder / "merged.h5", {});
+  ASSERT_EQ(report.status, MergeReport::Status::kComplete) << (report.errors.empty() ? "" : report.errors[0]);
+  EXPECT_EQ(StudyDatasets(folder / "merged.h5"), ReadAllDatasets(folder / "single.h5"));
+}
+
 TEST(ShardMerge, AnInterruptedShardResumes) {
   const auto folder = ScratchFolder("shard_merge_resume");
   const StudyPlan plan = PlanStudy(SpecOrDie(folder, StudyDocument()));

@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
   plan->add_flag("--json", plan_request.json, "Print the plan as one JSON object");
   plan->add_option("--threads", plan_request.threads, "Worker threads the estimate assumes; 0: all cores")->capture_default_str();
   plan->add_flag("--no-estimate", plan_no_estimate, "Skip the calibration runs behind the duration estimate");
-  plan->add_option("--shards", plan_request.shards, "Print the partition over N shards (sweep --shard K/N) and each shard's estimate")
+  plan->add_option("--shards", plan_request.shards, "Print the partition over N shards (sweep --shard K/N) and each shard's estimate; default: none")
       ->check(CLI::PositiveNumber);
 
   storesep::cli::SweepRequest sweep_request;
