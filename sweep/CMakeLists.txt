@@ -20,12 +20,16 @@ add_library(storesep_sweep
   random_streams.cpp
   result_fields.cpp
   results_file.cpp
+  shard_environment.cpp
+  shard_merge.cpp
+  shard_partition.cpp
   run_outcome.cpp
   sobol.cpp
   stored_run.cpp
   study_runner.cpp
   study_estimate.cpp
   study_spec.cpp
+  study_status.cpp
 )
 add_library(storesep::sweep ALIAS storesep_sweep)
 target_include_directories(storesep_sweep SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})

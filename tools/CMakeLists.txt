@@ -4,12 +4,14 @@ add_library(storesep_cli
   storesep/display_units.cpp
   storesep/envelope_command.cpp
   storesep/exit_codes.cpp
+  storesep/merge_command.cpp
   storesep/plan_command.cpp
   storesep/points_csv.cpp
   storesep/refine_command.cpp
   storesep/report_command.cpp
   storesep/rerun_command.cpp
   storesep/schema_command.cpp
+  storesep/status_command.cpp
   storesep/run_command.cpp
   storesep/survey_flow_command.cpp
   storesep/survey_loads_command.cpp

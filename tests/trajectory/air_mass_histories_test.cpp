@@ -193,7 +193,7 @@ Angles RecordedAngles(double alpha_f, double beta_f, const Mat3& R_AB) {
   state.w_AB_B = Vec3::Zero();
   HistoryRecorder recorder(c);
   const AerodynamicLoads loads;
-  recorder.Record(0.0, state, loads, clearance::ClearanceSample{});
+  recorder.Record(0.0, state, &loads, clearance::ClearanceSample{});
   const TimeHistory history = recorder.Take();
   return {history.Find("alpha_total_deg")->values.at(0), history.Find("phi_aero_deg")->values.at(0)};
 }
