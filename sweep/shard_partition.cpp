@@ -37,40 +37,58 @@ ShardPartition PartitionGroups(std::span<const std::vector<std::uint64_t>> group
   for (const auto& runs : group_runs) total += model.flow_build_runs + static_cast<double>(runs.size());
   partition.share = total / n;
 
-  std::vector<Piece> pieces;
-  for (std::size_t g = 0; g < group_runs.size(); ++g) {
-    const std::size_t r = group_runs[g].size();
-    const double cost = model.flow_build_runs + static_cast<double>(r);
-    std::size_t p = 1;
-    if (r >= 2 && shard_count >= 2 && cost > partition.share * (1.0 + kShareTolerance)) {
-      p = std::min({shard_count, r, static_cast<std::size_t>(std::ceil(cost / partition.share - kShareTolerance))});
+  // The pieces of every group, split by the rule or all whole.
+  const auto make_pieces = [&](bool split) {
+    std::vector<Piece> pieces;
+    for (std::size_t g = 0; g < group_runs.size(); ++g) {
+      const std::size_t r = group_runs[g].size();
+      const double cost = model.flow_build_runs + static_cast<double>(r);
+      std::size_t p = 1;
+      if (split && r >= 2 && shard_count >= 2 && cost > partition.share * (1.0 + kShareTolerance)) {
+        p = std::min({shard_count, r, static_cast<std::size_t>(std::ceil(cost / partition.share - kShareTolerance))});
+      }
+      std::size_t first = 0;
+      for (std::size_t k = 0; k < p; ++k) {
+        const std::size_t count = r / p + (k < r % p ? 1 : 0);
+        pieces.push_back({g, k, first, count, model.flow_build_runs + static_cast<double>(count)});
+        first += count;
+      }
     }
-    std::size_t first = 0;
-    for (std::size_t k = 0; k < p; ++k) {
-      const std::size_t count = r / p + (k < r % p ? 1 : 0);
-      pieces.push_back({g, k, first, count, model.flow_build_runs + static_cast<double>(count)});
-      first += count;
+    // Longest processing time first: the costliest piece goes to the least loaded shard (ties: the
+    // lower shard), never to a shard holding a piece of the same flow (p <= N leaves one free).
+    std::stable_sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) { return a.cost > b.cost; });
+    return pieces;
+  };
+  const auto assign = [&](const std::vector<Piece>& pieces, std::vector<std::size_t>& shard_of_piece) {
+    std::vector<double> load(shard_count, 0.0);
+    shard_of_piece.assign(pieces.size(), 0);
+    std::vector<std::vector<std::size_t>> shards_of_flow(group_runs.size());
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      const Piece& piece = pieces[i];
+      std::size_t best = shard_count;
+      for (std::size_t s = 0; s < shard_count; ++s) {
+        const auto& taken = shards_of_flow[piece.flow];
+        if (std::find(taken.begin(), taken.end(), s) != taken.end()) continue;
+        if (best == shard_count || load[s] < load[best]) best = s;
+      }
+      load[best] += piece.cost;
+      shards_of_flow[piece.flow].push_back(best);
+      shard_of_piece[i] = best;
     }
-  }
-  // Longest processing time first: the costliest piece goes to the least loaded shard (ties: the
-  // lower shard), never to a shard holding a piece of the same flow (p <= N leaves one free).
-  std::stable_sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) { return a.cost > b.cost; });
-  std::vector<double> load(shard_count, 0.0);
-  std::vector<std::vector<std::size_t>> pieces_of_shard(shard_count);
-  std::vector<std::size_t> shard_of_piece(pieces.size(), 0);
-  std::vector<std::vector<std::size_t>> shards_of_flow(group_runs.size());
-  for (std::size_t i = 0; i < pieces.size(); ++i) {
-    const Piece& piece = pieces[i];
-    std::size_t best = shard_count;
-    for (std::size_t s = 0; s < shard_count; ++s) {
-      const auto& taken = shards_of_flow[piece.flow];
-      if (std::find(taken.begin(), taken.end(), s) != taken.end()) continue;
-      if (best == shard_count || load[s] < load[best]) best = s;
+    return load.empty() ? 0.0 : *std::max_element(load.begin(), load.end());
+  };
+  // Splitting rebuilds flows: it is taken only when it lowers the largest shard's cost (five groups
+  // of 9 on 5 shards stay whole; one group on 5 shards is cut).
+  std::vector<Piece> pieces = make_pieces(false);
+  std::vector<std::size_t> shard_of_piece;
+  const double whole_makespan = assign(pieces, shard_of_piece);
+  {
+    std::vector<Piece> split = make_pieces(true);
+    std::vector<std::size_t> split_shards;
+    if (split.size() > pieces.size() && assign(split, split_shards) < whole_makespan * (1.0 - kShareTolerance)) {
+      pieces = std::move(split);
+      shard_of_piece = std::move(split_shards);
     }
-    load[best] += piece.cost;
-    shards_of_flow[piece.flow].push_back(best);
-    shard_of_piece[i] = best;
-    pieces_of_shard[best].push_back(i);
   }
 
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> split_pieces(group_runs.size());  // (piece, shard)
@@ -134,12 +152,12 @@ ShardPartition PartitionStudy(const StudyPlan& plan, std::size_t shard_count, co
 }
 
 std::string PartitionRuleText(const ShardCostModel& model) {
-  char text[640];
+  char text[720];
   std::snprintf(text, sizeof text,
                 "whole AirframeFlow groups, longest processing time first over their cost (%.6g trajectories per flow "
                 "build + 1 per run) to the least loaded shard; a group costing more than the share (total / N) is cut "
                 "into min(N, runs, ceil(cost / share)) pieces of consecutive runs on distinct shards, each building the "
-                "flow; invalid runs go to shard (run mod N) + 1",
+                "flow, when that lowers the largest shard's cost; invalid runs go to shard (run mod N) + 1",
                 model.flow_build_runs);
   return text;
 }

@@ -11,6 +11,7 @@
 // flow_build_runs + r. Split rule: a group costing more than the share (total cost / N) is cut into
 // p = min(N, r, ceil(cost / share)) pieces of consecutive runs (in run order, sizes differing by at
 // most one, larger first), each of which builds the flow again; the pieces go to distinct shards.
+// The split partition is taken only when its largest shard cost is below the whole-groups one's.
 // Invalid runs (no flow; recorded without running) go to shard (run mod N) + 1.
 //
 // Thread safety: pure functions.

@@ -1,5 +1,5 @@
 // Shards and merge with the closed-form free-fall stand-in: the shards of a study merged give every
-// dataset of a single-machine sweep byte for byte (split groups included, for N = 1..5), an
+// dataset of a single-machine sweep byte for byte (split groups included, for N = 1..5 and 12), an
 // interrupted shard resumes, and merge refuses shards of another spec, duplicated runs and missing
 // runs (naming them), or with allow_partial writes the runs present.
 
@@ -80,7 +80,7 @@ TEST(ShardMerge, MergedShardsEqualASingleMachineSweepForOneToFiveShards) {
   RunStudy(plan, folder / "single.h5", Options(2));
   const auto single = ReadAllDatasets(folder / "single.h5");
   bool split_seen = false;
-  for (std::size_t n = 1; n <= 5; ++n) {
+  for (std::size_t n : {1, 2, 3, 4, 5, 12}) {
     const auto sub = folder / ("n" + std::to_string(n));
     std::filesystem::create_directories(sub);
     split_seen = split_seen || !PartitionStudy(plan, n).split_flows.empty();
@@ -97,7 +97,7 @@ TEST(ShardMerge, MergedShardsEqualASingleMachineSweepForOneToFiveShards) {
       EXPECT_EQ(merged.at(name), bytes) << n << " shards: " << name << " differs";
     }
   }
-  // 6 runs per flow, cost 7, share 28 / 5 = 5.6: five shards split every flow.
+  // 6 runs per flow, cost 7: 12 shards (share 28 / 12) cut each flow into 3 pieces of cost 3.
   EXPECT_TRUE(split_seen);
 }
 

@@ -103,6 +103,20 @@ TEST(ShardPartition, IsDeterministicAndKeepsGroupsWholeUnlessOneExceedsTheShare)
   EXPECT_NE(a.hash, PartitionGroups(groups, 13, 2, {.flow_build_runs = 2.0}).hash);
 }
 
+TEST(ShardPartition, SplitsOnlyWhenThatLowersTheLargestShardCost) {
+  // Four groups of 8 (cost 9) on 5 shards: split in two (cost 5 each) three shards would carry two
+  // pieces (10 > 9), so the groups stay whole and one shard idles.
+  std::vector<std::vector<std::uint64_t>> groups(4);
+  for (std::uint64_t id = 0; id < 32; ++id) groups[id / 8].push_back(id);
+  const ShardPartition partition = PartitionGroups(groups, 32, 5, {.flow_build_runs = 1.0});
+  EXPECT_TRUE(partition.split_flows.empty());
+  double makespan = 0.0;
+  for (const Shard& shard : partition.shards) makespan = std::max(makespan, shard.cost);
+  EXPECT_DOUBLE_EQ(makespan, 9.0);
+  // On 16 shards (share 2.25) quarters of cost 3 go one per shard: split.
+  EXPECT_EQ(PartitionGroups(groups, 32, 16, {.flow_build_runs = 1.0}).split_flows.size(), 4u);
+}
+
 TEST(ShardPartition, SplitsAGroupLargerThanItsShareIntoConsecutivePiecesOnDistinctShards) {
   std::vector<std::uint64_t> big(100);
   std::iota(big.begin(), big.end(), 0);
