@@ -11,6 +11,8 @@ add_library(storesep_flow
   body_source_fit.cpp
   beskin_upwash.cpp
   airframe_flow.cpp
+  field_table.cpp
+  field_table_region.cpp
   wing_pylon_layout.cpp
   wing_pylon_thickness.cpp
   wing_pylon_boundary.cpp

@@ -1,5 +1,6 @@
 #include "engine/flow/airframe_flow.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -32,6 +33,22 @@ const char* FlowComponentName(FlowComponent component) {
 std::optional<FlowComponent> FlowComponentFromName(const std::string& name) {
   for (FlowComponent component : kAllFlowComponents) {
     if (name == FlowComponentName(component)) return component;
+  }
+  return std::nullopt;
+}
+
+const char* FieldEvaluationName(FieldEvaluation evaluation) {
+  switch (evaluation) {
+    case FieldEvaluation::kDirect: return "direct";
+    case FieldEvaluation::kTabulated: return "tabulated";
+    case FieldEvaluation::kAuto: return "auto";
+  }
+  return "";
+}
+
+std::optional<FieldEvaluation> FieldEvaluationFromName(const std::string& name) {
+  for (FieldEvaluation evaluation : {FieldEvaluation::kDirect, FieldEvaluation::kTabulated, FieldEvaluation::kAuto}) {
+    if (name == FieldEvaluationName(evaluation)) return evaluation;
   }
   return std::nullopt;
 }
@@ -126,6 +143,21 @@ AirframeFlow AirframeFlow::Build(const geometry::AirframeDescription& airframe, 
         LayOutThicknessStrips(nullptr, airframe.pylons, fuselage, stretch, options.wing_pylon.thickness));
     if (!strips->pylon.empty()) flow.wing_pylon_ = WingPylonField(std::move(strips), options.thickness_field);
   }
+  if (options.field_evaluation == FieldEvaluation::kTabulated) return WithFieldTable(std::move(flow), airframe, options.field_table);
+  flow.options_.field_evaluation = FieldEvaluation::kDirect;  // kAuto unresolved builds a direct flow
+  return flow;
+}
+
+AirframeFlow AirframeFlow::WithFieldTable(AirframeFlow flow, const geometry::AirframeDescription& airframe,
+                                          const FieldTableOptions& table) {
+  flow.table_.reset();
+  Vec3Batch p_I;
+  const AirframeFlow& direct = flow;
+  flow.table_ = std::make_shared<const FieldTable>(FieldTable::Build(
+      FieldTableLayoutFor(airframe, flow.options_.released_store, table),
+      [&](const Vec3Batch& p_A, Vec3Batch& u_A) { direct.DirectInto(p_A, u_A, p_I); }));
+  flow.options_.field_evaluation = FieldEvaluation::kTabulated;
+  flow.options_.field_table = table;
   return flow;
 }
 
@@ -162,14 +194,38 @@ void AirframeFlow::AddIncompressible(FlowComponent component, const Vec3Batch& p
   for (const PointSourceSet& body : Sources(component)) body.AddInducedVelocity(p_I, u_I);
 }
 
-void AirframeFlow::Velocity(const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& workspace) const {
-  stretch_.ToIncompressible(p_A, workspace.p_I);
+void AirframeFlow::DirectInto(const Vec3Batch& p_A, Vec3Batch& u_A, Vec3Batch& p_I) const {
+  stretch_.ToIncompressible(p_A, p_I);
   u_A.x.setZero();
   u_A.y.setZero();
   u_A.z.setZero();
   // Every component is summed in I before the single back-transform (report 5.1, eq 36).
-  for (FlowComponent component : kAllFlowComponents) AddIncompressible(component, workspace.p_I, u_A);
+  for (FlowComponent component : kAllFlowComponents) AddIncompressible(component, p_I, u_A);
   stretch_.PerturbationToCompressibleInPlace(u_A);
+}
+
+void AirframeFlow::DirectVelocity(const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& workspace) const {
+  DirectInto(p_A, u_A, workspace.p_I);
+}
+
+void AirframeFlow::Velocity(const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& workspace) const {
+  if (!table_) return DirectInto(p_A, u_A, workspace.p_I);
+  if (workspace.missed.size() < p_A.size()) workspace.missed.resize(p_A.size());
+  const Eigen::Index missed = table_->Interpolate(p_A, u_A, workspace.missed);
+  if (missed == 0) return;
+  // The points the table leaves out go through the direct sums as one batch, padded to a multiple
+  // of 8 (with copies of the first) so that a workspace batch of that size is reused, not reallocated.
+  const Eigen::Index padded = (missed + 7) / 8 * 8;
+  const auto slot = static_cast<std::size_t>(padded / 8);
+  if (workspace.direct.size() <= slot) workspace.direct.resize(slot + 1);
+  Workspace::DirectBatch& batch = workspace.direct[slot];
+  if (batch.p_A.size() != padded) {
+    batch.p_A = Vec3Batch(padded);
+    batch.u_A = Vec3Batch(padded);
+  }
+  for (Eigen::Index k = 0; k < padded; ++k) batch.p_A.Set(k, p_A(workspace.missed(k < missed ? k : 0)));
+  DirectInto(batch.p_A, batch.u_A, batch.p_I);
+  for (Eigen::Index k = 0; k < missed; ++k) u_A.Set(workspace.missed(k), batch.u_A(k));
 }
 
 void AirframeFlow::ComponentVelocity(FlowComponent component, const Vec3Batch& p_A, Vec3Batch& u_A,

@@ -22,6 +22,8 @@
 
 #include "engine/common/vector_types.hpp"
 #include "engine/flow/body_source_fit.hpp"
+#include "engine/flow/field_table.hpp"
+#include "engine/flow/field_table_region.hpp"
 #include "engine/flow/point_sources.hpp"
 #include "engine/flow/prandtl_glauert.hpp"
 #include "engine/flow/wing_pylon_field.hpp"
@@ -42,6 +44,14 @@ inline constexpr std::array kAllFlowComponents = {FlowComponent::kFuselage,     
 /// `storesep survey flow --components` takes.
 const char* FlowComponentName(FlowComponent component);
 std::optional<FlowComponent> FlowComponentFromName(const std::string& name);
+
+/// How the trajectory evaluates the field (`/trajectory/field_evaluation`): the direct sums (the
+/// reference), a table built with the flow (field_table.hpp), or "auto", which the sweep resolves
+/// per flow into one of the two (sweep/field_evaluation_policy.hpp); Build treats kAuto as kDirect.
+enum class FieldEvaluation { kDirect, kTabulated, kAuto };
+/// "direct", "tabulated", "auto".
+const char* FieldEvaluationName(FieldEvaluation evaluation);
+std::optional<FieldEvaluation> FieldEvaluationFromName(const std::string& name);
 
 /// What an AirframeFlow is built for (its cache key, with the airframe itself).
 struct AirframeFlowOptions {
@@ -70,6 +80,10 @@ struct AirframeFlowOptions {
   /// its far-field rule beyond the radius where that errs by at most the stated relative bound
   /// (source_strip_field.hpp). The wing-pylon boundary condition always uses the exact sheets.
   SourceStripFieldOptions thickness_field;
+  /// Direct or tabulated, and the table's layout (left at its defaults for a direct field, so that
+  /// direct flows compare as before).
+  FieldEvaluation field_evaluation = FieldEvaluation::kDirect;
+  FieldTableOptions field_table;
   bool operator==(const AirframeFlowOptions&) const = default;
 };
 
@@ -86,9 +100,15 @@ struct BodyFitSummary {
 
 class AirframeFlow {
  public:
-  /// Per-thread scratch space; Velocity() resizes it only when a batch grows.
+  /// Per-thread scratch space; Velocity() resizes it only when a batch grows (or, with a table,
+  /// the first time a given number of points, rounded up to 8, misses the table).
   struct Workspace {
     Vec3Batch p_I;
+    Eigen::ArrayXi missed;  // indices of the points the table leaves to direct evaluation
+    struct DirectBatch {
+      Vec3Batch p_A, u_A, p_I;
+    };
+    std::vector<DirectBatch> direct;  // by padded size / 8
   };
 
   /// Fits every distinct body shape once at this Mach number and places the sources of the
@@ -102,10 +122,20 @@ class AirframeFlow {
   /// Throws std::invalid_argument if its Mach number differs from options.mach.
   static AirframeFlow Build(const geometry::AirframeDescription& airframe, const AirframeFlowOptions& options,
                             std::shared_ptr<const WingPylonSolution> wing_pylon);
+  /// This flow with a table laid out by FieldTableLayoutFor(airframe, options().released_store,
+  /// table) attached (Options().field_evaluation becomes kTabulated). `airframe` is the one the
+  /// flow was built from. Build does this itself when options.field_evaluation is kTabulated.
+  static AirframeFlow WithFieldTable(AirframeFlow flow, const geometry::AirframeDescription& airframe,
+                                     const FieldTableOptions& table);
 
   /// Compressible perturbation velocity per unit free-stream speed at points p_A (m), in A,
-  /// summed over all components present. Precondition: u_A.size() == p_A.size().
+  /// summed over all components present: interpolated where the flow has a table whose valid
+  /// cells hold the point, direct elsewhere. Precondition: u_A.size() == p_A.size().
   void Velocity(const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& workspace) const;
+  /// The same by the direct sums always (the reference the table is checked against).
+  void DirectVelocity(const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& workspace) const;
+  /// The table, or null for a direct flow.
+  const FieldTable* Table() const { return table_.get(); }
   /// The same for one component only.
   void ComponentVelocity(FlowComponent component, const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& workspace) const;
   /// Whether a component contributes at all in this flow.
@@ -122,6 +152,7 @@ class AirframeFlow {
  private:
   AirframeFlow(AirframeFlowOptions options) : options_(std::move(options)), stretch_(options_.mach) {}
   void AddIncompressible(FlowComponent component, const Vec3Batch& p_I, Vec3Batch& u_I) const;
+  void DirectInto(const Vec3Batch& p_A, Vec3Batch& u_A, Vec3Batch& p_I) const;
 
   AirframeFlowOptions options_;
   MachStretch stretch_;
@@ -129,6 +160,7 @@ class AirframeFlow {
   std::shared_ptr<const geometry::BodyProfile> beskin_fuselage_;  // set when the Beskin term applies
   std::vector<BodyFitSummary> fits_;
   WingPylonField wing_pylon_;
+  std::shared_ptr<const FieldTable> table_;  // null: direct evaluation
 };
 
 }  // namespace storesep::flow

@@ -36,3 +36,8 @@ storesep_add_test(NAME flow_batch_size_checks_test
   SOURCES batch_size_checks_test.cpp
   LIBS storesep::flow
   LABELS unit)
+# The tabulated field against closed-form fields (exactness, third-order convergence, rejection).
+storesep_add_test(NAME flow_field_table_test
+  SOURCES field_table_test.cpp
+  LIBS storesep::flow
+  LABELS unit)
