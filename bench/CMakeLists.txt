@@ -21,3 +21,6 @@ target_compile_definitions(wing_pylon_bench PRIVATE STORESEP_SOURCE_DIR="${PROJE
 add_executable(clearance_bench clearance_bench.cpp)
 target_link_libraries(clearance_bench PRIVATE storesep::assembly storesep::trajectory storesep::config benchmark::benchmark storesep::compile_options)
 target_compile_definitions(clearance_bench PRIVATE STORESEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(field_table_bench field_table_bench.cpp)
+target_link_libraries(field_table_bench PRIVATE storesep::assembly storesep::trajectory storesep::config benchmark::benchmark storesep::compile_options)
+target_compile_definitions(field_table_bench PRIVATE STORESEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

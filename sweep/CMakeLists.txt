@@ -8,6 +8,7 @@ add_library(storesep_sweep
   designs.cpp
   dispersion.cpp
   executor.cpp
+  field_evaluation_policy.cpp
   flow_builder.cpp
   hashing.cpp
   hdf5_handles.cpp

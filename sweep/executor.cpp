@@ -17,6 +17,7 @@
 #include "engine/assembly/critical_mach_check.hpp"
 #include "engine/common/input_error.hpp"
 #include "engine/flow/peak_local_mach.hpp"
+#include "sweep/field_evaluation_policy.hpp"
 
 namespace storesep::sweep {
 namespace {
@@ -117,7 +118,10 @@ GroupFlow BuildGroupFlow(const StudyPlan& plan, const FlowGroup& group, std::uin
   GroupFlow out;
   try {
     if (!representative.configuration) throw std::invalid_argument(representative.error);
-    out.flow = wing_solutions.Build(group.wing_solution_key, *representative.configuration, build_flow);
+    // "auto" field evaluation is decided by the whole group's size, so a resumed study decides alike.
+    config::Configuration resolved = *representative.configuration;
+    ResolveFieldEvaluation(resolved, group.runs.size());
+    out.flow = wing_solutions.Build(group.wing_solution_key, resolved, build_flow);
     out.peak = flow::CalcPeakLocalMach(representative.configuration->airframe, *out.flow);
   } catch (const InputError& error) {
     out.build_failure = FailedResult(TrajectoryStatus::kInvalidInput, "AirframeFlow: " + error.Located());

@@ -42,6 +42,10 @@ const ResultField kBaseResultFields[] = {
      [](const TrajectoryResult& r) { return Int(r.derivative_evaluations); }},
     {"accepted_steps", FieldType::kInt64, "1", "accepted integrator steps",
      [](const TrajectoryResult& r) { return Int(r.accepted_steps); }},
+    {"field_evaluation", FieldType::kString, "",
+     "how the airframe field was evaluated: direct or tabulated (the resolved /trajectory/field_evaluation; auto "
+     "becomes one of them per flow); empty when the trajectory did not run",
+     [](const TrajectoryResult& r) -> FieldValue { return r.field_evaluation; }},
     {"end_of_stroke_reached", FieldType::kInt64, "1", "1 if the ejector stroke ended",
      [](const TrajectoryResult& r) { return Int(r.end_of_stroke.reached ? 1 : 0); }},
     {"end_of_stroke_t_s", FieldType::kFloat64, "s", "time the last ejector foot ended its stroke (NaN when not reached)",

@@ -505,6 +505,7 @@ StudySpec ParseStudySpec(const json& document, const std::filesystem::path& spec
     }
   }
   spec.criteria = ReadCriteria(root);
+  spec.field_evaluation = root.ChoiceOr<std::string>("field_evaluation", "", {{"direct", "direct"}, {"tabulated", "tabulated"}, {"auto", "auto"}});
   spec.outputs = ReadOutputs(root.OptionalObject("outputs"));
   root.Finish();
   return spec;
@@ -546,6 +547,7 @@ StudySpecLoad LoadStudySpec(const std::filesystem::path& path, const std::string
     spec.base_document[target] = value;
   }
   if (!spec.criteria.is_null()) spec.base_document["clearance"]["criteria"] = spec.criteria;
+  if (!spec.field_evaluation.empty()) spec.base_document["trajectory"]["field_evaluation"] = spec.field_evaluation;
   if (result.errors.empty()) result.spec = std::move(spec);
   return result;
 }

@@ -91,6 +91,9 @@ struct StudySpec {
   /// Safe-separation criteria: the object of a configuration's /clearance/criteria (same keys,
   /// the base configuration's units), written over it in base_document; null when absent.
   nlohmann::json criteria;
+  /// "direct", "tabulated" or "auto" written over the base configuration's
+  /// /trajectory/field_evaluation (engine/flow/airframe_flow.hpp FieldEvaluation); empty when absent.
+  std::string field_evaluation;
   OutputsSpec outputs;
   nlohmann::json document;       ///< the spec as read, for provenance
   nlohmann::json base_document;  ///< the base configuration with the overrides applied

@@ -30,6 +30,13 @@ flow::AirframeFlowOptions AirframeFlowOptionsFor(const config::Configuration& co
     options.released_store = config.release->store;
     options.store_under_fuselage = geometry::IsCarriedUnderFuselage(config.airframe, config.release->store);
   }
+  // A direct flow keeps the default table options, so that its key is what it was before tables.
+  switch (config.trajectory.field_evaluation) {
+    case config::FieldEvaluationMode::kDirect: break;
+    case config::FieldEvaluationMode::kTabulated: options.field_evaluation = flow::FieldEvaluation::kTabulated; break;
+    case config::FieldEvaluationMode::kAuto: options.field_evaluation = flow::FieldEvaluation::kAuto; break;
+  }
+  if (options.field_evaluation != flow::FieldEvaluation::kDirect) options.field_table.reach_time_s = config.trajectory.end_time_s;
   return options;
 }
 

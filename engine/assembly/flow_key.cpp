@@ -36,6 +36,8 @@ FlowKey WingSolutionKeyOf(const FlowKey& flow_key) {
   key.options.speed_mps = 0.0;
   key.options.released_store.clear();
   key.options.store_under_fuselage = false;
+  key.options.field_evaluation = flow::FieldEvaluation::kDirect;  // the lattice is solved the same either way
+  key.options.field_table = flow::FieldTableOptions{};
   return key;
 }
 
@@ -51,6 +53,10 @@ std::uint64_t DigestOf(const FlowKey& key) {
     boost::hash_combine(seed, key.options.speed_mps);
   }
   boost::hash_combine(seed, key.options.released_store);
+  if (key.options.field_evaluation != flow::FieldEvaluation::kDirect) {
+    boost::hash_combine(seed, static_cast<int>(key.options.field_evaluation));
+    boost::hash_combine(seed, key.options.field_table.reach_time_s);
+  }
   for (const auto& store : key.airframe.stores) {
     boost::hash_combine(seed, store.name);
     boost::hash_combine(seed, store.type);

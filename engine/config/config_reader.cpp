@@ -340,6 +340,10 @@ TrajectorySettings ReadTrajectory(std::optional<ObjectReader> in) {
   TrajectorySettings options;
   if (!in) return options;
   options.mode = in->ChoiceOr("mode", options.mode, {{"free_flight", TrajectoryMode::kFreeFlight}, {"captive", TrajectoryMode::kCaptive}});
+  options.field_evaluation = in->ChoiceOr("field_evaluation", options.field_evaluation,
+                                          {{"direct", FieldEvaluationMode::kDirect},
+                                           {"tabulated", FieldEvaluationMode::kTabulated},
+                                           {"auto", FieldEvaluationMode::kAuto}});
   options.damping = in->BoolOr("damping", options.damping);
   options.rolling_moment = in->BoolOr("rolling_moment", options.rolling_moment);
   options.end_time_s = in->NumberOr("end_time_s", options.end_time_s, R{0.0, {}, {}, 600.0});

@@ -115,10 +115,15 @@ inline std::string CountText(double count) {
 /// The `/trajectory` object's "mode": "free_flight" or "captive".
 enum class TrajectoryMode { kFreeFlight, kCaptive };
 
+/// The `/trajectory` object's "field_evaluation": "direct", "tabulated" or "auto"
+/// (flow::FieldEvaluation, engine/flow/airframe_flow.hpp).
+enum class FieldEvaluationMode { kDirect, kTabulated, kAuto };
+
 /// The `/trajectory` object: options of report 6.2 and integration settings (engine/assembly
 /// turns them into trajectory::TrajectoryOptions and trajectory::IntegrationOptions).
 struct TrajectorySettings {
   TrajectoryMode mode = TrajectoryMode::kFreeFlight;
+  FieldEvaluationMode field_evaluation = FieldEvaluationMode::kDirect;
   bool damping = true;
   bool rolling_moment = true;
   double end_time_s = 1.0;

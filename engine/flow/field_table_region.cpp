@@ -9,8 +9,8 @@
 namespace storesep::flow {
 namespace {
 
-constexpr double kReachAccelerationOverG = 1.5;  // weight plus a download of half of it
-constexpr double kReachEjectionSpeed_mps = 12.0;
+constexpr double kReachAccelerationOverG = 1.25;  // weight plus a download of a quarter of it
+constexpr double kReachEjectionSpeed_mps = 10.0;
 constexpr double kAftReachOverDrop = 0.25;
 constexpr double kSideReachOverDrop = 0.1;
 constexpr double kCrossSectionOverRadius = 2.5;

@@ -19,15 +19,15 @@ struct FieldTableOptions {
   double fine_spacing_over_radius = 0.25;
   double coarse_spacing_over_radius = 1.0;
   /// A cell whose centre errs by more than this (per unit V∞, any component) is evaluated directly.
-  double tolerance = 2e-5;
+  double tolerance = 1e-4;
   bool operator==(const FieldTableOptions&) const = default;
 };
 
 /// The layout for `released_store` of `airframe` (finest grid first). Sizes:
 /// - cross-section half-width 2.5 r around the store axis (fins of semispan up to 2.5 body radii,
 ///   rolling freely), plus L/2 in every direction for the store pitching or yawing about its middle;
-/// - the store's centre moves down by at most (1.5 g) T²/2 + 12 m/s T (gravity with an
-///   aerodynamic download of half its weight, an ejection of up to 12 m/s), aft by a quarter of
+/// - the store's centre moves down by at most (1.25 g) T²/2 + 10 m/s T (gravity with an
+///   aerodynamic download of a quarter of its weight, an ejection of up to 10 m/s), aft by a quarter of
 ///   that and sideways by a tenth (drag and side force are smaller than weight);
 /// - the fine grid covers the carriage position to L/4 + 2.5 r below the axis.
 /// Points beyond both grids are simply evaluated directly, so these bounds trade speed, not accuracy.

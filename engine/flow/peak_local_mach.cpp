@@ -377,7 +377,7 @@ PeakLocalMach CalcPeakLocalMach(const geometry::AirframeDescription& airframe, c
   Vec3Batch p_A(n), u_A(n);
   for (Eigen::Index i = 0; i < n; ++i) p_A.Set(i, samples[static_cast<std::size_t>(i)].p_A);
   AirframeFlow::Workspace workspace;
-  flow.Velocity(p_A, u_A, workspace);
+  flow.DirectVelocity(p_A, u_A, workspace);  // the reference field, tabulated or not
 
   PeakLocalMach result;
   result.free_stream_mach = flow_options.mach;

@@ -395,7 +395,9 @@ class TrajectoryIntegration {
 
 TrajectoryResult SimulateTrajectory(const flow::AirframeFlow& airframe, const StoreCase& store_case,
                                     TrajectoryWorkspace& workspace) {
-  return TrajectoryIntegration(airframe, store_case, workspace).Run();
+  TrajectoryResult result = TrajectoryIntegration(airframe, store_case, workspace).Run();
+  result.field_evaluation = airframe.Table() ? "tabulated" : "direct";
+  return result;
 }
 
 }  // namespace storesep::trajectory

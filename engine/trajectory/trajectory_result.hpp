@@ -139,6 +139,9 @@ struct TrajectoryResult {
   double t_end_s = 0.0;
   int derivative_evaluations = 0;
   int accepted_steps = 0;
+  /// "direct" or "tabulated": how the AirframeFlow evaluated its field (AirframeFlow::Table());
+  /// empty when the trajectory did not run.
+  std::string field_evaluation;
   EndOfStroke end_of_stroke;
   TrajectoryMaxima maxima;
   ClearanceSummary clearance;

@@ -525,5 +525,21 @@ TEST(ReleaseConfig, EjectorErrorsNameThePointerAndTheRule) {
               ElementsAre("x.json: /release/lateral_velocity = \"fast\": must be a number"));
 }
 
+TEST(ConfigReader, FieldEvaluationDefaultsToDirect) {
+  Diagnostics diagnostics;
+  EXPECT_EQ(ParseConfiguration(ReadBundled("single_sc_unfinned.json"), diagnostics).trajectory.field_evaluation,
+            FieldEvaluationMode::kDirect);
+  EXPECT_EQ(ParseConfiguration(SingleStoreWith("/trajectory/field_evaluation", "tabulated"), diagnostics).trajectory.field_evaluation,
+            FieldEvaluationMode::kTabulated);
+  EXPECT_EQ(ParseConfiguration(SingleStoreWith("/trajectory/field_evaluation", "auto"), diagnostics).trajectory.field_evaluation,
+            FieldEvaluationMode::kAuto);
+  EXPECT_TRUE(diagnostics.Format("x.json").empty());
+}
+
+TEST(ConfigErrors, FieldEvaluationIsOneOfThree) {
+  EXPECT_THAT(ErrorsOf(SingleStoreWith("/trajectory/field_evaluation", "fast")),
+              ElementsAre("x.json: /trajectory/field_evaluation = \"fast\": must be one of \"direct\", \"tabulated\", \"auto\""));
+}
+
 }  // namespace
 }  // namespace storesep::config

@@ -132,3 +132,11 @@ storesep_add_test(NAME sweep_refinement_round_test
   SOURCES refinement_round_test.cpp free_fall_run.cpp
   LIBS storesep::sweep
   LABELS end_to_end)
+
+# Field evaluation modes on the smoke study (issue 17): tabulated is bit-identical across thread
+# counts and under rerun, within 1 mm and 0.05 deg of direct; auto stays direct for small flows.
+add_test(NAME sweep_cli_field_evaluation
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/sweep/check_field_evaluation.py $<TARGET_FILE:storesep>
+          ${PROJECT_SOURCE_DIR}/configs/studies/smoke_study.json ${CMAKE_CURRENT_BINARY_DIR}/scratch/field_evaluation)
+set_tests_properties(sweep_cli_field_evaluation PROPERTIES LABELS end_to_end)
+storesep_test_timeout(sweep_cli_field_evaluation 600)

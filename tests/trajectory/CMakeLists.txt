@@ -27,3 +27,9 @@ storesep_add_test(NAME trajectory_manoeuvring_release_test
   SOURCES manoeuvring_release_test.cpp
   LIBS storesep::assembly storesep::trajectory storesep::config nlohmann_json::nlohmann_json
   LABELS verification)
+
+# The tabulated field against direct evaluation: interpolation error, and every bundled configuration's trajectory.
+storesep_add_test(NAME trajectory_tabulated_field_test
+  SOURCES tabulated_field_test.cpp
+  LIBS storesep::assembly storesep::trajectory storesep::config nlohmann_json::nlohmann_json
+  LABELS verification)

@@ -91,6 +91,9 @@ int main(int argc, char** argv) {
   run->add_option("config", run_request.config_file, "Configuration JSON file")->required();
   CLI::Option* run_output = run->add_option("-o,--output", run_request.output_file, "Write the time history (.h5 or .csv; default: no file)");
   run->add_flag("--json", run_request.json, "Print the summary and history as one JSON object");
+  run->add_option("--field-evaluation", run_request.field_evaluation,
+                  "Override /trajectory/field_evaluation: direct (the reference), tabulated, or auto (direct for one run)")
+      ->check(CLI::IsMember({"direct", "tabulated", "auto"}));
   std::string run_units = "SI";
   run->add_option("--units", run_units, "Units of the text summary and a CSV history: SI or US (ft, ft/s, lbf/ft^2); JSON and .h5 stay SI")
       ->check(CLI::IsMember({"SI", "US"}))

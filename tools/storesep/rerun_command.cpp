@@ -14,6 +14,7 @@
 #include "engine/config/json_text.hpp"
 #include "engine/trajectory/simulate.hpp"
 #include "sweep/build_info.hpp"
+#include "sweep/field_evaluation_policy.hpp"
 #include "sweep/flow_builder.hpp"
 #include "sweep/results_file.hpp"
 #include "sweep/run_outcome.hpp"
@@ -29,12 +30,15 @@ namespace {
 
 // What the sweep executor does for a run (sweep/executor.cpp: the group's flow build, then the
 // guarded run), so the rerun takes the same path and records a failure with the same message.
-trajectory::TrajectoryResult Recompute(const sweep::MaterializedRun& run) {
+// The field is evaluated as the run recorded it (an "auto" flow was resolved by its group's size).
+trajectory::TrajectoryResult Recompute(const sweep::MaterializedRun& run, const std::string& recorded_field_evaluation) {
   using trajectory::TrajectoryStatus;
   if (!run.configuration) return sweep::FailedResult(TrajectoryStatus::kInvalidInput, run.error);
   std::shared_ptr<const flow::AirframeFlow> flow;
+  config::Configuration resolved = *run.configuration;
+  sweep::ApplyRecordedFieldEvaluation(resolved, recorded_field_evaluation);
   try {
-    flow = sweep::BuildAirframeFlow(*run.configuration);
+    flow = sweep::BuildAirframeFlow(resolved);
   } catch (const std::invalid_argument& error) {
     return sweep::FailedResult(TrajectoryStatus::kInvalidInput, std::string("AirframeFlow: ") + error.what());
   } catch (const std::exception& error) {
@@ -139,7 +143,7 @@ int RerunStudyRun(const RerunRequest& request, std::ostream& out, std::ostream& 
   }
   WarnOnOtherBuild(stored, request.results_file, err);
   const sweep::MaterializedRun run = sweep::MaterializeStoredRun(stored);
-  const trajectory::TrajectoryResult result = Recompute(run);
+  const trajectory::TrajectoryResult result = Recompute(run, sweep::StringField(stored.fields, "field_evaluation"));
   const sweep::ReproductionCheck check = sweep::CompareWithStored(result, stored);
 
   if (to_h5 && run.configuration) {

@@ -15,6 +15,9 @@ struct RunRequest {
   bool json = false;
   /// Of the text summary and a CSV history; JSON and .h5 stay SI (their names carry the units).
   DisplayUnits units = DisplayUnits::kSI;
+  /// --field-evaluation: "direct", "tabulated" or "auto" over the configuration's
+  /// /trajectory/field_evaluation; empty: the configuration's. "auto" is direct for one run.
+  std::string field_evaluation;
 };
 
 /// Exit status (exit_codes.hpp): ok when the trajectory finished (whatever its verdict),
