@@ -35,6 +35,12 @@ add_test(NAME cli_run_h5py
           ${PROJECT_SOURCE_DIR}/configs/single_sc_unfinned.json)
 set_tests_properties(cli_run_h5py PROPERTIES LABELS end_to_end)
 
+# `run --json` "timing_s" and --field-evaluation (issue 17).
+add_test(NAME cli_run_timing
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_run_timing.py $<TARGET_FILE:storesep>
+          ${PROJECT_SOURCE_DIR}/configs/single_sc_finned.json ${CMAKE_CURRENT_BINARY_DIR}/scratch/run_timing)
+set_tests_properties(cli_run_timing PROPERTIES LABELS end_to_end)
+
 add_test(NAME cli_failed_run_is_undetermined
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_failed_run.py $<TARGET_FILE:storesep>
           ${PROJECT_SOURCE_DIR}/configs/single_sc_finned.json)
