@@ -173,10 +173,10 @@ TEST(CompletionLog, TheLargestRecordOfAStudyFitsItsBound) {
   ASSERT_TRUE(index);
   EXPECT_EQ(index->logged, 1u);
   // Header 40 bytes, record overhead 32: the payload is within the bound, which is loose only by the
-  // three string fields named from enums (status, verdict, first failed criterion).
+  // four string fields named from enums (status, field evaluation, verdict, first failed criterion).
   const std::uint64_t payload = index->valid_bytes - 40 - 32;
   EXPECT_LE(payload, bounds.run_payload_bytes);
-  EXPECT_GE(payload + 3 * kMaxResultTextBytes, bounds.run_payload_bytes);
+  EXPECT_GE(payload + 4 * kMaxResultTextBytes, bounds.run_payload_bytes);
   std::ifstream in(path, std::ios::binary);
   const LoggedRun logged = ReadLoggedRun(in, *index, index->offset_of_run[1], path.string());
   const std::string logged_message = StringField(logged.fields, field_name::kMessage);
