@@ -39,6 +39,8 @@ storesep_add_test(NAME flow_batch_size_checks_test
 # The packet atan2 of the source-strip kernel against long-double atan2l.
 storesep_add_test(NAME flow_packet_atan2_test
   SOURCES packet_atan2_test.cpp
+  LIBS storesep::flow
+  LABELS unit)
 # The tabulated field against closed-form fields (exactness, third-order convergence, rejection).
 storesep_add_test(NAME flow_field_table_test
   SOURCES field_table_test.cpp

@@ -37,6 +37,8 @@ storesep_add_test(NAME trajectory_output_sampling_test
 
 storesep_add_test(NAME trajectory_air_mass_histories_test
   SOURCES air_mass_histories_test.cpp
+  LIBS storesep::assembly storesep::trajectory storesep::config nlohmann_json::nlohmann_json
+  LABELS verification)
 # The tabulated field against direct evaluation: interpolation error, and every bundled configuration's trajectory.
 storesep_add_test(NAME trajectory_tabulated_field_test
   SOURCES tabulated_field_test.cpp
