@@ -94,7 +94,8 @@ int main(int argc, char** argv) {
   CLI::Option* run_output = run->add_option("-o,--output", run_request.output_file, "Write the time history (.h5 or .csv; default: no file)");
   run->add_flag("--json", run_request.json, "Print the summary and history as one JSON object");
   run->add_option("--field-evaluation", run_request.field_evaluation,
-                  "Override /trajectory/field_evaluation: direct (the reference), tabulated, or auto (direct for one run)")
+                  "Override /trajectory/field_evaluation: direct (the reference), tabulated, or auto (direct for one run); "
+                  "default: the configuration's")
       ->check(CLI::IsMember({"direct", "tabulated", "auto"}));
   std::string run_units = "SI";
   run->add_option("--units", run_units, "Units of the text summary and a CSV history: SI or US (ft, ft/s, lbf/ft^2); JSON and .h5 stay SI")
