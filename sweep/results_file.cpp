@@ -575,6 +575,19 @@ void WriteRefinementRound(hid_t file, hid_t existing, const StudyPlan& plan, con
   h5::WriteAttribute(record, "boundary_before_json", round.boundary_before_json);
 }
 
+// A new results file with the groups every study file holds (scales, /runs, /history, /inputs,
+// /flows and the build attributes) in `layout`; the caller adds the study attributes.
+Handle CreateStudyFile(const std::filesystem::path& path, const StudyPlan& plan, const std::filesystem::path& log_path,
+                       const LogIndex& index, const Layout& layout) {
+  Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create " + path.string());
+  const DimensionScales scales = WriteDimensionScales(file, layout);
+  WriteRunsAndHistory(file, plan, log_path, index, scales, layout);
+  WriteInputs(file, plan, scales, layout);
+  WriteFlows(file, plan, index, scales, layout);
+  WriteBuildAttributes(file);
+  return file;
+}
+
 }  // namespace
 
 std::string RefinementRoundGroupName(std::int64_t round) { return "round_" + std::to_string(round); }
@@ -589,12 +602,7 @@ void WriteResultsFile(const std::filesystem::path& path, const StudyPlan& plan, 
   layout.output_interval_s = plan.output_interval_s;
   layout.flows = plan.flows.size();
   for (std::size_t g = 0; g < plan.flows.size(); ++g) layout.flow_of_group.push_back(static_cast<std::int64_t>(g));
-  Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create " + path.string());
-  const DimensionScales scales = WriteDimensionScales(file, layout);
-  WriteRunsAndHistory(file, plan, log_path, index, scales, layout);
-  WriteInputs(file, plan, scales, layout);
-  WriteFlows(file, plan, index, scales, layout);
-  WriteBuildAttributes(file);
+  const Handle file = CreateStudyFile(path, plan, log_path, index, layout);
   for (const auto& attribute : kStudyAttributes) WriteFieldAttribute(file, attribute.name, attribute.value(plan, info));
   Check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush " + path.string());
 }
@@ -624,12 +632,7 @@ void WriteShardResultsFile(const std::filesystem::path& path, const StudyPlan& p
     layout.flow_id_of_row.push_back(static_cast<std::int64_t>(g));
   }
   layout.flows = layout.flow_id_of_row.size();
-  Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create " + path.string());
-  const DimensionScales scales = WriteDimensionScales(file, layout);
-  WriteRunsAndHistory(file, plan, log_path, index, scales, layout);
-  WriteInputs(file, plan, scales, layout);
-  WriteFlows(file, plan, index, scales, layout);
-  WriteBuildAttributes(file);
+  const Handle file = CreateStudyFile(path, plan, log_path, index, layout);
   for (const auto& attribute : kStudyAttributes) {
     if (std::string(attribute.name) == "run_count") h5::WriteAttribute(file, attribute.name, static_cast<std::int64_t>(layout.runs));
     else WriteFieldAttribute(file, attribute.name, attribute.value(plan, info));
