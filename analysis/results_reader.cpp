@@ -160,6 +160,13 @@ StudyResults ReadStudyResults(const std::filesystem::path& file) {
                                      ? ReadDoubles(handle, pitch, results.run_count)
                                      : std::vector<double>(static_cast<std::size_t>(results.run_count),
                                                            std::numeric_limits<double>::quiet_NaN());
+    for (const auto& [name, column] : {std::pair{sweep::field_name::kCacheKey, &results.cache_key},
+                                       std::pair{sweep::field_name::kFieldEvaluation, &results.field_evaluation}}) {
+      const std::string path = std::string("runs/") + name;
+      *column = H5Lexists(handle, path.c_str(), H5P_DEFAULT) > 0
+                    ? ReadStrings(handle, path, results.run_count)
+                    : std::vector<std::string>(static_cast<std::size_t>(results.run_count));
+    }
     const std::int64_t samples = std::max<std::int64_t>(1, results.spec.value(nlohmann::json::json_pointer("/monte_carlo/samples"), std::int64_t{1}));
     for (const auto& [name, column] : {std::pair{sweep::field_name::kSweepPoint, &results.sweep_point},
                                        std::pair{sweep::field_name::kSample, &results.sample}}) {

@@ -44,6 +44,10 @@ struct StudyResults {
   std::vector<std::string> first_failed_criterion;  ///< /runs/first_failed_criterion
   std::vector<double> miss_distance_m;              ///< /runs/miss_distance_m
   std::vector<double> max_abs_dtheta_rad;           ///< /runs/max_abs_dtheta_rad (NaN when the file lacks it)
+  /// /runs/cache_key and /runs/field_evaluation per run ("" for an invalid run, or when the file
+  /// lacks the dataset).
+  std::vector<std::string> cache_key;
+  std::vector<std::string> field_evaluation;
   /// /runs/sweep_point per run; when the file lacks it, run / (spec's monte_carlo.samples, else 1),
   /// the layout's rule run = sweep_point x samples + sample.
   std::vector<std::int64_t> sweep_point;

@@ -127,9 +127,15 @@ GroupFlow BuildGroupFlow(const StudyPlan& plan, const FlowGroup& group, std::uin
   const MaterializedRun& representative = out.representative;
   try {
     if (!representative.configuration) throw std::invalid_argument(representative.error);
-    // "auto" field evaluation is decided by the whole group's size, so a resumed study decides alike.
+    // "auto" field evaluation is decided by the whole group's size, so a resumed study decides
+    // alike; a flow that a refinement round continues keeps the mode its runs recorded.
     config::Configuration resolved = *representative.configuration;
-    ResolveFieldEvaluation(resolved, group.runs.size());
+    const auto recorded = plan.recorded_field_evaluation.find(group.cache_key);
+    if (recorded != plan.recorded_field_evaluation.end()) {
+      ApplyRecordedFieldEvaluation(resolved, recorded->second);
+    } else {
+      ResolveFieldEvaluation(resolved, group.runs.size());
+    }
     out.flow = wing_solutions.Build(group.wing_solution_key, resolved, build_flow);
     out.peak = flow::CalcPeakLocalMach(representative.configuration->airframe, *out.flow);
   } catch (const InputError& error) {

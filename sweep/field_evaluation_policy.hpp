@@ -5,7 +5,10 @@
 // Thread safety: pure functions.
 
 #include <cstddef>
+#include <cstdint>
+#include <span>
 #include <string>
+#include <unordered_map>
 
 #include "engine/config/configuration.hpp"
 
@@ -31,5 +34,13 @@ void ResolveFieldEvaluation(config::Configuration& configuration, std::size_t ru
 /// rerun evaluates its field as the study did; any other value (an older file) leaves "auto" to
 /// resolve as for a one-run flow.
 void ApplyRecordedFieldEvaluation(config::Configuration& configuration, const std::string& recorded);
+
+/// Per flow cache key (16 hex digits, /runs/cache_key): the mode ("direct" or "tabulated") its runs
+/// recorded (/runs/field_evaluation), for a refinement round to continue (StudyPlan::
+/// recorded_field_evaluation). Runs with an empty key or another mode (invalid runs, runs whose
+/// trajectory did not start, older files) are skipped. Throws std::invalid_argument when the two
+/// columns differ in length or a key is not hexadecimal.
+std::unordered_map<std::uint64_t, std::string> RecordedFieldEvaluationOfFlows(std::span<const std::string> cache_keys,
+                                                                               std::span<const std::string> modes);
 
 }  // namespace storesep::sweep

@@ -10,6 +10,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -70,6 +71,10 @@ struct StudyPlan {
   double output_interval_s = 0.0;
   std::size_t time_count = 0;  ///< samples of the common output grid t_k = k output_interval_s
   std::size_t invalid_runs = 0;
+  /// Per flow cache key: the field evaluation ("direct" or "tabulated") that flow's runs recorded
+  /// in the study a refinement round continues. Such a flow's "auto" takes it, not the round's own
+  /// group size, so one envelope never mixes the modes of a flow. Empty for a sweep.
+  std::unordered_map<std::uint64_t, std::string> recorded_field_evaluation;
 };
 
 /// A study refused as a whole although each run is valid: its common time grid (the longest end

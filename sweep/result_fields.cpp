@@ -43,7 +43,7 @@ const ResultField kBaseResultFields[] = {
      [](const TrajectoryResult& r) { return Int(r.derivative_evaluations); }},
     {"accepted_steps", FieldType::kInt64, "1", "accepted integrator steps",
      [](const TrajectoryResult& r) { return Int(r.accepted_steps); }},
-    {"field_evaluation", FieldType::kString, "",
+    {field_name::kFieldEvaluation, FieldType::kString, "",
      "how the airframe field was evaluated: direct or tabulated (the resolved /trajectory/field_evaluation; auto "
      "becomes one of them per flow); empty when the trajectory did not run",
      [](const TrajectoryResult& r) -> FieldValue { return r.field_evaluation; }},
@@ -172,7 +172,7 @@ const PlanField kPlanFields[] = {
     {"seed", FieldType::kUInt64, "1",
      "master seed; the run's draws are Philox4x64-10 with key (seed, FNV-1a-64(parameter name)), counter (run, 0, 0, 0)",
      [](const PlannedRunFacts& f) -> FieldValue { return f.seed; }},
-    {"cache_key", FieldType::kString, "", "AirframeFlow cache key (16 hex digits); empty for invalid runs",
+    {field_name::kCacheKey, FieldType::kString, "", "AirframeFlow cache key (16 hex digits); empty for invalid runs",
      [](const PlannedRunFacts& f) -> FieldValue { return f.cache_key; }},
     {"flow_index", FieldType::kInt64, "1", "row of /flows; -1 for invalid runs",
      [](const PlannedRunFacts& f) -> FieldValue { return f.flow_index; }},

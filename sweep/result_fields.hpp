@@ -41,6 +41,8 @@ inline constexpr const char* kMissDistance = "miss_distance_m";
 inline constexpr const char* kVerdict = "verdict";
 inline constexpr const char* kFirstFailedCriterion = "first_failed_criterion";
 inline constexpr const char* kMaxAbsDtheta = "max_abs_dtheta_rad";
+inline constexpr const char* kFieldEvaluation = "field_evaluation";
+inline constexpr const char* kCacheKey = "cache_key";  // a plan field
 inline constexpr const char* kSweepPoint = "sweep_point";  // plan fields, read by analysis/
 inline constexpr const char* kSample = "sample";
 }  // namespace field_name

@@ -33,6 +33,12 @@ storesep_add_test(NAME sweep_shard_merge_test
   LIBS storesep::sweep
   LABELS unit)
 
+# Issue 17: "auto" field evaluation per flow, and the modes a refinement round continues.
+storesep_add_test(NAME sweep_field_evaluation_policy_test
+  SOURCES field_evaluation_policy_test.cpp
+  LIBS storesep::sweep
+  LABELS unit)
+
 storesep_add_test(NAME sweep_designs_test
   SOURCES designs_test.cpp
   LIBS storesep::sweep

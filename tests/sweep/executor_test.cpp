@@ -12,6 +12,7 @@
 
 #include "engine/common/units.hpp"
 #include "tests/sweep/free_fall_run.hpp"
+#include "sweep/field_evaluation_policy.hpp"
 #include "sweep/study_runner.hpp"
 #include "tests/sweep/sweep_test_support.hpp"
 
@@ -302,6 +303,40 @@ TEST(Executor, RecordsEachFlowsSideslipAndAircraftRotation) {
     EXPECT_NEAR(center_zeta[g], rotating ? 0.5 * 0.3048 : 0.0, 1e-12) << i;
     EXPECT_EQ(speed[g] > 100.0, rotating) << i << " " << speed[g];
   }
+}
+
+// "auto" decides per flow by its group's size; a refinement round (a few new runs of a flow the study
+// tabulated) must continue with the mode that flow's runs recorded, not its own small group's.
+TEST(Executor, AFlowARoundContinuesKeepsTheFieldEvaluationItsRunsRecorded) {
+  const auto folder = ScratchFolder("executor_recorded_field_evaluation");
+  json document = StudyDocument();
+  document["field_evaluation"] = "auto";
+  document["sweep"]["axes"] = {{{"parameter", "mach"}, {"values", {0.4}}}};
+  document["monte_carlo"]["samples"] = 2;
+  StudyPlan plan = PlanStudy(SpecOrDie(folder, document));
+  ASSERT_EQ(plan.flows.size(), 1u);
+  ASSERT_LT(plan.flows[0].runs.size(), kAutoTabulateMinRuns);
+  // The builder records the mode it was asked for and builds the direct flow (a table would only
+  // cost time here; which mode the executor resolved is what is under test).
+  auto seen = std::make_shared<std::vector<config::FieldEvaluationMode>>();
+  const FlowBuilder recording = [seen](const config::Configuration& c, std::shared_ptr<const flow::WingPylonSolution> wing) {
+    seen->push_back(c.trajectory.field_evaluation);
+    config::Configuration direct = c;
+    direct.trajectory.field_evaluation = config::FieldEvaluationMode::kDirect;
+    return BuildAirframeFlow(direct, wing);
+  };
+  struct DiscardingSink : RunSink {
+    void Accept(const RunOutcome&) override {}
+  } sink;
+  ExecutorOptions options;
+  options.threads = 1;
+  const RunFunctionFactory free_fall = [] { return RunFunction(FreeFallTrajectory); };
+  ExecuteRuns(plan, {}, free_fall, recording, sink, options);
+  plan.recorded_field_evaluation = {{plan.flows[0].cache_key, "tabulated"}};
+  ExecuteRuns(plan, {}, free_fall, recording, sink, options);
+  ASSERT_EQ(seen->size(), 2u);
+  EXPECT_EQ(seen->at(0), config::FieldEvaluationMode::kDirect);     // 2 runs: too few for a table
+  EXPECT_EQ(seen->at(1), config::FieldEvaluationMode::kTabulated);  // as the study's runs recorded
 }
 
 // A sink that fails (the completion log on a full disk) stops the workers at once: every outcome

@@ -14,6 +14,7 @@
 #include "analysis/refinement.hpp"
 #include "analysis/results_reader.hpp"
 #include "engine/trajectory/history_channels.hpp"
+#include "sweep/field_evaluation_policy.hpp"
 #include "sweep/output_lock.hpp"
 #include "sweep/study_runner.hpp"
 #include "sweep/study_spec.hpp"
@@ -262,6 +263,7 @@ int RunRefine(const RefineRequest& request, std::ostream& out, std::ostream& err
   std::optional<sweep::StudyPlan> plan;
   try {
     plan = sweep::PlanStudy(*round_spec.spec, {.first_run_id = static_cast<std::uint64_t>(results.run_count)});
+    plan->recorded_field_evaluation = sweep::RecordedFieldEvaluationOfFlows(results.cache_key, results.field_evaluation);
   } catch (const std::invalid_argument& error) {
     err << me << request.results_file << ": " << error.what() << '\n';
     return kExitInvalidInput;

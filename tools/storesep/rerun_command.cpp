@@ -16,6 +16,7 @@
 #include "sweep/build_info.hpp"
 #include "sweep/field_evaluation_policy.hpp"
 #include "sweep/flow_builder.hpp"
+#include "sweep/result_fields.hpp"
 #include "sweep/results_file.hpp"
 #include "sweep/run_outcome.hpp"
 #include "sweep/stored_run.hpp"
@@ -143,7 +144,7 @@ int RerunStudyRun(const RerunRequest& request, std::ostream& out, std::ostream& 
   }
   WarnOnOtherBuild(stored, request.results_file, err);
   const sweep::MaterializedRun run = sweep::MaterializeStoredRun(stored);
-  const trajectory::TrajectoryResult result = Recompute(run, sweep::StringField(stored.fields, "field_evaluation"));
+  const trajectory::TrajectoryResult result = Recompute(run, sweep::StringField(stored.fields, sweep::field_name::kFieldEvaluation));
   const sweep::ReproductionCheck check = sweep::CompareWithStored(result, stored);
 
   if (to_h5 && run.configuration) {
