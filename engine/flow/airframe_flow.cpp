@@ -210,8 +210,11 @@ void AirframeFlow::DirectVelocity(const Vec3Batch& p_A, Vec3Batch& u_A, Workspac
 
 void AirframeFlow::Velocity(const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& workspace) const {
   if (!table_) return DirectInto(p_A, u_A, workspace.p_I);
-  if (workspace.missed.size() < p_A.size()) workspace.missed.resize(p_A.size());
-  const Eigen::Index missed = table_->Interpolate(p_A, u_A, workspace.missed);
+  if (workspace.missed.size() < p_A.size()) {
+    workspace.missed.resize(p_A.size());
+    workspace.direct_weight.resize(p_A.size());
+  }
+  const Eigen::Index missed = table_->Interpolate(p_A, u_A, workspace.missed, workspace.direct_weight);
   if (missed == 0) return;
   // The points the table leaves out go through the direct sums as one batch, padded to a multiple
   // of 8 (with copies of the first) so that a workspace batch of that size is reused, not reallocated.
@@ -225,7 +228,11 @@ void AirframeFlow::Velocity(const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& wor
   }
   for (Eigen::Index k = 0; k < padded; ++k) batch.p_A.Set(k, p_A(workspace.missed(k < missed ? k : 0)));
   DirectInto(batch.p_A, batch.u_A, batch.p_I);
-  for (Eigen::Index k = 0; k < missed; ++k) u_A.Set(workspace.missed(k), batch.u_A(k));
+  // Where no grid reaches, the table's part is exactly 0 and the share exactly 1: the direct value.
+  for (Eigen::Index k = 0; k < missed; ++k) {
+    const Eigen::Index i = workspace.missed(k);
+    u_A.Set(i, u_A(i) + workspace.direct_weight(k) * batch.u_A(k));
+  }
 }
 
 void AirframeFlow::ComponentVelocity(FlowComponent component, const Vec3Batch& p_A, Vec3Batch& u_A,

@@ -104,7 +104,8 @@ class AirframeFlow {
   /// the first time a given number of points, rounded up to 8, misses the table).
   struct Workspace {
     Vec3Batch p_I;
-    Eigen::ArrayXi missed;  // indices of the points the table leaves to direct evaluation
+    Eigen::ArrayXi missed;  // indices of the points the table leaves (in part) to direct evaluation
+    Eigen::ArrayXd direct_weight;  // their direct evaluation's share
     struct DirectBatch {
       Vec3Batch p_A, u_A, p_I;
     };
@@ -130,7 +131,8 @@ class AirframeFlow {
 
   /// Compressible perturbation velocity per unit free-stream speed at points p_A (m), in A,
   /// summed over all components present: interpolated where the flow has a table whose valid
-  /// cells hold the point, direct elsewhere. Precondition: u_A.size() == p_A.size().
+  /// cells hold the point, direct elsewhere, blended between the two (C1, field_table.hpp).
+  /// Precondition: u_A.size() == p_A.size().
   void Velocity(const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& workspace) const;
   /// The same by the direct sums always (the reference the table is checked against).
   void DirectVelocity(const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& workspace) const;

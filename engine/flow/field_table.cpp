@@ -38,47 +38,105 @@ void EvaluateChunked(std::size_t n, const FieldTable::DirectField& direct, Point
   }
 }
 
+// Per cell: the weight is 0 over it (refused, or every stencil node's ω is 0), 1 over it (every
+// stencil node's ω is 1), or interpolated.
+enum CellKind : std::uint8_t { kEmpty = 0, kPartial = 1, kFull = 2 };
+
+// C1 step from 0 to 1 with zero slope at both ends: composed with the interpolated ω (C1 in the
+// grid, clamped only where S' vanishes) it gives a C1 weight.
+inline double SmoothStep(double s) {
+  const double c = std::clamp(s, 0.0, 1.0);
+  return c * c * (3.0 - 2.0 * c);
+}
+
+// ω at the nodes: 0 within one node (Chebyshev distance) of a bad node, a ghost node or a corner
+// of a refused cell, then rising by 1 / kFieldTableBlendCells per node to 1. Its Catmull-Rom
+// interpolant then vanishes on the faces of the box and of the refused cells, whose stencils in
+// the face plane hold only nodes within one node of a bad one.
+std::vector<double> NodalWeights(const std::array<int, 3>& nodes, const std::array<int, 3>& cells,
+                                 const std::vector<std::uint8_t>& refused) {
+  const std::size_t nx = static_cast<std::size_t>(nodes[0]), ny = static_cast<std::size_t>(nodes[1]),
+                    nz = static_cast<std::size_t>(nodes[2]);
+  const auto index = [&](std::size_t a, std::size_t b, std::size_t c) { return a + nx * (b + ny * c); };
+  constexpr int kFar = 1 + kFieldTableBlendCells;  // distances at or beyond this give ω = 1
+  std::vector<int> distance(nx * ny * nz, kFar);
+  for (std::size_t c = 0; c < nz; ++c) {
+    for (std::size_t b = 0; b < ny; ++b) {
+      for (std::size_t a = 0; a < nx; ++a) {
+        if (a == 0 || b == 0 || c == 0 || a + 1 == nx || b + 1 == ny || c + 1 == nz) distance[index(a, b, c)] = 0;
+      }
+    }
+  }
+  const std::size_t cx = static_cast<std::size_t>(cells[0]), cy = static_cast<std::size_t>(cells[1]),
+                    cz = static_cast<std::size_t>(cells[2]);
+  for (std::size_t k = 0; k < cx * cy * cz; ++k) {
+    if (!refused[k]) continue;
+    const std::size_t a = k % cx + 1, b = (k / cx) % cy + 1, c = k / (cx * cy) + 1;  // lowest corner node
+    for (std::size_t dc = 0; dc < 2; ++dc)
+      for (std::size_t db = 0; db < 2; ++db)
+        for (std::size_t da = 0; da < 2; ++da) distance[index(a + da, b + db, c + dc)] = 0;
+  }
+  // Chebyshev distance, capped at kFar, one axis after the other: min over j of max(|j|, d(i + j))
+  // (a cube is a product of segments).
+  const std::array<std::size_t, 3> stride{1, nx, nx * ny};
+  const std::array<std::size_t, 3> extent{nx, ny, nz};
+  std::vector<int> line;
+  for (int axis = 0; axis < 3; ++axis) {
+    const std::size_t n = extent[static_cast<std::size_t>(axis)], step = stride[static_cast<std::size_t>(axis)];
+    line.resize(n);
+    for (std::size_t start = 0; start < distance.size(); ++start) {
+      if ((start / step) % n != 0) continue;  // one pass per line along the axis
+      for (std::size_t i = 0; i < n; ++i) line[i] = distance[start + i * step];
+      for (std::size_t i = 0; i < n; ++i) {
+        int d = line[i];
+        for (std::size_t j = 1; j < static_cast<std::size_t>(kFar) && static_cast<int>(j) < d; ++j) {
+          if (i >= j) d = std::min(d, std::max(line[i - j], static_cast<int>(j)));
+          if (i + j < n) d = std::min(d, std::max(line[i + j], static_cast<int>(j)));
+        }
+        distance[start + i * step] = d;
+      }
+    }
+  }
+  std::vector<double> omega(distance.size());
+  for (std::size_t k = 0; k < distance.size(); ++k) {
+    omega[k] = std::clamp(static_cast<double>(distance[k] - 1) / kFieldTableBlendCells, 0.0, 1.0);
+  }
+  return omega;
+}
+
 }  // namespace
 
-bool FieldTable::Grid::Locate(const Vec3& p_A, std::array<int, 3>& cell, Vec3& t) const {
+std::ptrdiff_t FieldTable::Grid::Locate(const Vec3& p_A, std::array<int, 3>& cell, Vec3& t) const {
   for (int axis = 0; axis < 3; ++axis) {
     const double s = (p_A(axis) - origin_A_m(axis)) * inv_spacing_pm;
     // Written so that NaN fails too.
-    if (!(s >= 0.0 && s < static_cast<double>(cells[axis]))) return false;
+    if (!(s >= 0.0 && s < static_cast<double>(cells[static_cast<std::size_t>(axis)]))) return -1;
     const double i = std::floor(s);
-    cell[axis] = static_cast<int>(i);
+    cell[static_cast<std::size_t>(axis)] = static_cast<int>(i);
     t(axis) = s - i;
   }
-  return valid[static_cast<std::size_t>(cell[0] + cells[0] * (cell[1] + cells[1] * cell[2]))] != 0;
+  return static_cast<std::ptrdiff_t>(cell[0]) + cells[0] * (static_cast<std::ptrdiff_t>(cell[1]) + cells[1] * static_cast<std::ptrdiff_t>(cell[2]));
 }
 
-Vec3 FieldTable::Grid::At(const std::array<int, 3>& cell, const Vec3& t) const {
+Eigen::Array4d FieldTable::Grid::At(const std::array<int, 3>& cell, const Vec3& t) const {
   const auto wx = CatmullRom(t.x());
   const auto wy = CatmullRom(t.y());
   const auto wz = CatmullRom(t.z());
   const std::size_t nx = static_cast<std::size_t>(nodes[0]);
   const std::size_t nxy = nx * static_cast<std::size_t>(nodes[1]);
-  // Cell i's stencil is nodes i .. i+3 of the ghost-padded axis.
-  const double* base = values.data() + 3 * (static_cast<std::size_t>(cell[0]) + nx * static_cast<std::size_t>(cell[1]) +
+  // Cell i's stencil is nodes i .. i+3 of the ghost-padded axis; 4 channels per node.
+  const double* base = values.data() + 4 * (static_cast<std::size_t>(cell[0]) + nx * static_cast<std::size_t>(cell[1]) +
                                             nxy * static_cast<std::size_t>(cell[2]));
-  double ux = 0.0, uy = 0.0, uz = 0.0;
-  for (int c = 0; c < 4; ++c) {
-    for (int b = 0; b < 4; ++b) {
-      const double wyz = wy[static_cast<std::size_t>(b)] * wz[static_cast<std::size_t>(c)];
-      const double* row = base + 3 * (nx * static_cast<std::size_t>(b) + nxy * static_cast<std::size_t>(c));
-      double rx = 0.0, ry = 0.0, rz = 0.0;
-      for (int a = 0; a < 4; ++a) {
-        const double w = wx[static_cast<std::size_t>(a)];
-        rx += w * row[3 * a];
-        ry += w * row[3 * a + 1];
-        rz += w * row[3 * a + 2];
-      }
-      ux += wyz * rx;
-      uy += wyz * ry;
-      uz += wyz * rz;
+  Eigen::Array4d sum = Eigen::Array4d::Zero();
+  for (std::size_t c = 0; c < 4; ++c) {
+    for (std::size_t b = 0; b < 4; ++b) {
+      const double* row = base + 4 * (nx * b + nxy * c);
+      const Eigen::Array4d along_x = wx[0] * Eigen::Map<const Eigen::Array4d>(row) + wx[1] * Eigen::Map<const Eigen::Array4d>(row + 4) +
+                                     wx[2] * Eigen::Map<const Eigen::Array4d>(row + 8) + wx[3] * Eigen::Map<const Eigen::Array4d>(row + 12);
+      sum += (wy[b] * wz[c]) * along_x;
     }
   }
-  return {ux, uy, uz};
+  return sum;
 }
 
 FieldTable FieldTable::Build(const FieldTableLayout& layout, const DirectField& direct) {
@@ -86,6 +144,7 @@ FieldTable FieldTable::Build(const FieldTableLayout& layout, const DirectField& 
   if (!(layout.tolerance > 0.0)) throw std::invalid_argument("FieldTable: the tolerance must be > 0");
   FieldTable table;
   table.layout_ = layout;
+  constexpr int kMarginCells = 1 + kFieldTableBlendCells;  // beyond the box: where the weight rises
   for (const FieldGridLayout& spec : layout.grids) {
     if (!(spec.spacing_m > 0.0) || !std::isfinite(spec.spacing_m)) {
       throw std::invalid_argument("FieldTable: a grid spacing must be a positive finite length");
@@ -93,18 +152,18 @@ FieldTable FieldTable::Build(const FieldTableLayout& layout, const DirectField& 
     Grid grid;
     grid.spacing_m = spec.spacing_m;
     grid.inv_spacing_pm = 1.0 / spec.spacing_m;
-    grid.origin_A_m = spec.box.lo_A_m;
+    grid.origin_A_m = spec.box.lo_A_m - Vec3::Constant(kMarginCells * spec.spacing_m);
     std::size_t node_count = 1, cell_count = 1;
-    for (int axis = 0; axis < 3; ++axis) {
-      const double extent = spec.box.hi_A_m(axis) - spec.box.lo_A_m(axis);
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      const double extent = spec.box.hi_A_m(static_cast<Eigen::Index>(axis)) - spec.box.lo_A_m(static_cast<Eigen::Index>(axis));
       if (!(extent > 0.0) || !std::isfinite(extent)) throw std::invalid_argument("FieldTable: a grid box is empty");
-      grid.cells[static_cast<std::size_t>(axis)] = static_cast<int>(std::ceil(extent / spec.spacing_m - 1e-9));
-      grid.nodes[static_cast<std::size_t>(axis)] = grid.cells[static_cast<std::size_t>(axis)] + 3;
-      node_count *= static_cast<std::size_t>(grid.nodes[static_cast<std::size_t>(axis)]);
-      cell_count *= static_cast<std::size_t>(grid.cells[static_cast<std::size_t>(axis)]);
+      grid.cells[axis] = static_cast<int>(std::ceil(extent / spec.spacing_m - 1e-9)) + 2 * kMarginCells;
+      grid.nodes[axis] = grid.cells[axis] + 3;
+      node_count *= static_cast<std::size_t>(grid.nodes[axis]);
+      cell_count *= static_cast<std::size_t>(grid.cells[axis]);
     }
     const std::size_t nx = static_cast<std::size_t>(grid.nodes[0]), ny = static_cast<std::size_t>(grid.nodes[1]);
-    grid.values.resize(3 * node_count);
+    grid.values.assign(4 * node_count, 0.0);
     EvaluateChunked(
         node_count, direct,
         [&](std::size_t k) {
@@ -113,12 +172,12 @@ FieldTable FieldTable::Build(const FieldTableLayout& layout, const DirectField& 
           return Vec3(grid.origin_A_m + grid.spacing_m * Vec3(a - 1.0, b - 1.0, c - 1.0));
         },
         [&](std::size_t k, const Vec3& u) {
-          for (int i = 0; i < 3; ++i) grid.values[3 * k + static_cast<std::size_t>(i)] = u(i);
+          for (std::size_t i = 0; i < 3; ++i) grid.values[4 * k + i] = u(static_cast<Eigen::Index>(i));
         });
 
     // Each cell is accepted when its centre, where the interpolant strays furthest from smooth
     // data, agrees with the direct field to the tolerance and every node of its stencil is finite.
-    grid.valid.assign(cell_count, 1);
+    std::vector<std::uint8_t> refused(cell_count, 0);
     const std::size_t cx = static_cast<std::size_t>(grid.cells[0]), cy = static_cast<std::size_t>(grid.cells[1]);
     const auto cell_of = [&](std::size_t k) {
       return std::array<int, 3>{static_cast<int>(k % cx), static_cast<int>((k / cx) % cy), static_cast<int>(k / (cx * cy))};
@@ -130,15 +189,33 @@ FieldTable FieldTable::Build(const FieldTableLayout& layout, const DirectField& 
           return Vec3(grid.origin_A_m + grid.spacing_m * Vec3(cell[0] + 0.5, cell[1] + 0.5, cell[2] + 0.5));
         },
         [&](std::size_t k, const Vec3& u) {
-          const Vec3 interpolated = grid.At(cell_of(k), Vec3::Constant(0.5));
+          const Vec3 interpolated = grid.At(cell_of(k), Vec3::Constant(0.5)).head<3>().matrix();
           const double error = (interpolated - u).cwiseAbs().maxCoeff();
           if (!(error <= layout.tolerance)) {  // NaN from a non-finite node fails too
-            grid.valid[k] = 0;
+            refused[k] = 1;
             ++table.stats_.rejected_cells;
           } else {
             table.stats_.max_accepted_centre_error = std::max(table.stats_.max_accepted_centre_error, error);
           }
         });
+
+    const std::vector<double> omega = NodalWeights(grid.nodes, grid.cells, refused);
+    for (std::size_t k = 0; k < node_count; ++k) grid.values[4 * k + 3] = omega[k];
+    grid.kind.assign(cell_count, kEmpty);
+    for (std::size_t k = 0; k < cell_count; ++k) {
+      if (refused[k]) continue;
+      const auto cell = cell_of(k);
+      bool all_zero = true, all_one = true;
+      for (std::size_t c = 0; c < 4; ++c)
+        for (std::size_t b = 0; b < 4; ++b)
+          for (std::size_t a = 0; a < 4; ++a) {
+            const double w = omega[static_cast<std::size_t>(cell[0]) + a +
+                                   nx * (static_cast<std::size_t>(cell[1]) + b + ny * (static_cast<std::size_t>(cell[2]) + c))];
+            all_zero = all_zero && w == 0.0;
+            all_one = all_one && w == 1.0;
+          }
+      grid.kind[k] = all_one ? kFull : all_zero ? kEmpty : kPartial;
+    }
     table.stats_.nodes += node_count;
     table.stats_.cells += cell_count;
     table.grids_.push_back(std::move(grid));
@@ -146,22 +223,40 @@ FieldTable FieldTable::Build(const FieldTableLayout& layout, const DirectField& 
   return table;
 }
 
-Eigen::Index FieldTable::Interpolate(const Vec3Batch& p_A, Vec3Batch& u_A, Eigen::ArrayXi& missed) const {
+Eigen::Index FieldTable::Interpolate(const Vec3Batch& p_A, Vec3Batch& u_A, Eigen::ArrayXi& missed,
+                                     Eigen::ArrayXd& direct_weight) const {
   RequireEqualSizes("FieldTable::Interpolate", "p_A", p_A.size(), "u_A", u_A.size());
   Eigen::Index missed_count = 0;
   std::array<int, 3> cell{};
   Vec3 t;
   for (Eigen::Index i = 0; i < p_A.size(); ++i) {
     const Vec3 p = p_A(i);
-    bool found = false;
+    Eigen::Array3d sum = Eigen::Array3d::Zero();
+    double remaining = 1.0;  // the share not yet taken by a grid
     for (const Grid& grid : grids_) {
-      if (grid.Locate(p, cell, t)) {
-        u_A.Set(i, grid.At(cell, t));
-        found = true;
+      const std::ptrdiff_t k = grid.Locate(p, cell, t);
+      if (k < 0) continue;
+      const std::uint8_t kind = grid.kind[static_cast<std::size_t>(k)];
+      if (kind == kEmpty) continue;
+      const Eigen::Array4d v = grid.At(cell, t);
+      if (kind == kFull) {
+        sum += remaining * v.head<3>();
+        remaining = 0.0;
         break;
       }
+      const double w = SmoothStep(v(3));
+      sum += (remaining * w) * v.head<3>();
+      remaining *= 1.0 - w;
+      if (remaining == 0.0) break;
     }
-    if (!found) missed(missed_count++) = static_cast<int>(i);
+    u_A.x(i) = sum(0);
+    u_A.y(i) = sum(1);
+    u_A.z(i) = sum(2);
+    if (remaining > 0.0) {
+      missed(missed_count) = static_cast<int>(i);
+      direct_weight(missed_count) = remaining;
+      ++missed_count;
+    }
   }
   return missed_count;
 }

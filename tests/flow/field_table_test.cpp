@@ -2,7 +2,9 @@
 
 #include "engine/flow/field_table.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -53,7 +55,8 @@ TEST(FieldTable, ReproducesAPolynomialOfDegreeTwoPerAxis) {
   const Vec3Batch p = Points(500, lo, hi);
   Vec3Batch u(p.size());
   Eigen::ArrayXi missed(p.size());
-  ASSERT_EQ(table.Interpolate(p, u, missed), 0);
+  Eigen::ArrayXd direct_weight(p.size());
+  ASSERT_EQ(table.Interpolate(p, u, missed, direct_weight), 0);
   for (Eigen::Index i = 0; i < p.size(); ++i) EXPECT_LT((u(i) - Quadratic(p(i))).norm(), 1e-12) << i;
 }
 
@@ -71,7 +74,8 @@ TEST(FieldTable, ErrorOfASmoothFieldFallsAsTheCubeOfTheSpacing) {
     const FieldTable table = FieldTable::Build(OneGrid(lo, hi, level == 0 ? 0.1 : 0.05, 1.0), direct);
     Vec3Batch u(p.size());
     Eigen::ArrayXi missed(p.size());
-    ASSERT_EQ(table.Interpolate(p, u, missed), 0);
+    Eigen::ArrayXd direct_weight(p.size());
+    ASSERT_EQ(table.Interpolate(p, u, missed, direct_weight), 0);
     for (Eigen::Index i = 0; i < p.size(); ++i) errors[level] = std::max(errors[level], (u(i) - source(p(i))).cwiseAbs().maxCoeff());
   }
   // |u| is about 0.08 / m^2 * 1 / (4 pi) here; the 10 cm grid gives a few 1e-5.
@@ -80,9 +84,10 @@ TEST(FieldTable, ErrorOfASmoothFieldFallsAsTheCubeOfTheSpacing) {
   EXPECT_LT(errors[0] / errors[1], 12.0);
 }
 
-TEST(FieldTable, LeavesCellsNearASingularityAndOutsideItsBoxToTheCaller) {
+TEST(FieldTable, LeavesCellsNearASingularityAndOutsideItsGridToTheCaller) {
   // A source inside the box: the cells around it cannot meet the tolerance and are rejected;
-  // points there, and points outside the box, come back as missed; the rest meet it.
+  // points there, and points outside the grid, come back as missed with the whole share (1) for
+  // direct evaluation and a table part of exactly 0; the rest meet the tolerance.
   const Vec3 lo(-1.0, -1.0, -1.0), hi(1.0, 1.0, 1.0);
   const Vec3 c(0.013, -0.021, 0.007);
   static Vec3 centre;
@@ -94,15 +99,19 @@ TEST(FieldTable, LeavesCellsNearASingularityAndOutsideItsBoxToTheCaller) {
   Vec3Batch p(3);
   p.Set(0, c + Vec3(0.01, 0.0, 0.0));  // next to the source
   p.Set(1, Vec3(0.8, 0.7, -0.9));       // far from it
-  p.Set(2, Vec3(1.5, 0.0, 0.0));        // outside the box
+  p.Set(2, Vec3(1.5, 0.0, 0.0));        // outside the grid (the box and its 3-cell margin)
   Vec3Batch u(3);
   u.Set(0, Vec3::Constant(-7.0));
   u.Set(2, Vec3::Constant(-7.0));
   Eigen::ArrayXi missed(3);
-  ASSERT_EQ(table.Interpolate(p, u, missed), 2);
+  Eigen::ArrayXd direct_weight(3);
+  ASSERT_EQ(table.Interpolate(p, u, missed, direct_weight), 2);
   EXPECT_EQ(missed(0), 0);
   EXPECT_EQ(missed(1), 2);
-  EXPECT_EQ(u(0), Vec3::Constant(-7.0));  // left untouched
+  EXPECT_EQ(direct_weight(0), 1.0);
+  EXPECT_EQ(direct_weight(1), 1.0);
+  EXPECT_EQ(u(0), Vec3::Zero());
+  EXPECT_EQ(u(2), Vec3::Zero());
   EXPECT_LT((u(1) - Source(p(1), c)).cwiseAbs().maxCoeff(), 1e-3);
 }
 
@@ -115,12 +124,82 @@ TEST(FieldTable, PrefersTheFirstGridAndFallsBackToTheNext) {
   const FieldTable table = FieldTable::Build(layout, Field([](const Vec3& p) { return Vec3(p.x() * p.x() * p.x(), 0.0, 0.0); }));
   Vec3Batch p(2);
   p.Set(0, Vec3(0.33, 0.2, 0.2));  // in both
-  p.Set(1, Vec3(0.83, 0.2, 0.2));  // in the coarse one only
+  p.Set(1, Vec3(0.83, 0.2, 0.2));  // in the coarse one only (the fine grid reaches 0.65)
   Vec3Batch u(2);
   Eigen::ArrayXi missed(2);
-  ASSERT_EQ(table.Interpolate(p, u, missed), 0);
+  Eigen::ArrayXd direct_weight(2);
+  ASSERT_EQ(table.Interpolate(p, u, missed, direct_weight), 0);
   EXPECT_LT(std::abs(u(0).x() - std::pow(0.33, 3)), 1e-4);
   EXPECT_GT(std::abs(u(1).x() - std::pow(0.83, 3)), 1e-3);
+}
+
+// The table with the caller's direct share added, along the segment a + s (b - a), s in [0, 1].
+std::vector<Vec3> AlongSegment(const FieldTable& table, Vec3 (*f)(const Vec3&), const Vec3& a, const Vec3& b, int n) {
+  Vec3Batch p(n + 1);
+  for (int i = 0; i <= n; ++i) p.Set(i, a + (b - a) * (static_cast<double>(i) / n));
+  Vec3Batch u(p.size());
+  Eigen::ArrayXi missed(p.size());
+  Eigen::ArrayXd direct_weight(p.size());
+  const Eigen::Index count = table.Interpolate(p, u, missed, direct_weight);
+  for (Eigen::Index k = 0; k < count; ++k) u.Set(missed(k), u(missed(k)) + direct_weight(k) * f(p(missed(k))));
+  std::vector<Vec3> values;
+  for (Eigen::Index i = 0; i < u.size(); ++i) values.push_back(u(i));
+  return values;
+}
+
+// The largest |u(s + d) - 2 u(s) + u(s - d)| / d^2 over the samples (d their spacing in m): bounded
+// by max |u''| for a C1 field with bounded second derivative, about |jump| / d^2 at a jump and
+// |slope jump| / d at a kink.
+double MaxSecondDifference(const std::vector<Vec3>& u, double d) {
+  double worst = 0.0;
+  for (std::size_t i = 1; i + 1 < u.size(); ++i) worst = std::max(worst, (u[i + 1] - 2.0 * u[i] + u[i - 1]).cwiseAbs().maxCoeff() / (d * d));
+  return worst;
+}
+
+Vec3 Cubic(const Vec3& p) { return {p.x() * p.x() * p.x(), 0.0, 0.0}; }
+
+TEST(FieldTable, BlendsFromTheFineGridIntoTheCoarseOneAndIntoDirectEvaluationSmoothly) {
+  // The fine and coarse grids of a cubic in x disagree by ~1e-3 (the coarse one errs); a switch
+  // at the fine grid's edge (x = 0.65) would jump by that, and one at the coarse grid's edge
+  // (x = 2.3, where direct evaluation takes over) by the coarse error. The blended field stays
+  // within the coarse error of the cubic and its second differences stay near |u''| = 6 x.
+  FieldTableLayout layout;
+  layout.grids = {FieldGridLayout{FieldBox{Vec3(0.0, 0.0, 0.0), Vec3(0.5, 0.5, 0.5)}, 0.05},
+                  FieldGridLayout{FieldBox{Vec3(-1.0, -1.0, -1.0), Vec3(1.0, 1.0, 1.0)}, 0.5}};
+  layout.tolerance = 1.0;
+  const FieldTable table = FieldTable::Build(layout, Field(Cubic));
+  const int n = 40000;
+  const Vec3 a(0.2, 0.25, 0.25), b(2.8, 0.25, 0.25);
+  const std::vector<Vec3> u = AlongSegment(table, Cubic, a, b, n);
+  double worst = 0.0;
+  for (int i = 0; i <= n; ++i) worst = std::max(worst, std::abs(u[static_cast<std::size_t>(i)].x() - Cubic(a + (b - a) * (static_cast<double>(i) / n)).x()));
+  EXPECT_LT(worst, 0.05);
+  EXPECT_LT(MaxSecondDifference(u, (b - a).norm() / n), 6.0 * 2.8 + 20.0);
+}
+
+TEST(FieldTable, BlendsIntoDirectEvaluationAroundRefusedCellsSmoothly) {
+  // Towards a source inside the box the cells are refused; the table hands over to the caller's
+  // direct evaluation over a band of cells without a jump (a switch gives second differences of
+  // |jump| / d^2, ~3e4 here): the blended field's stay near the source field's own.
+  static Vec3 centre;
+  centre = Vec3(0.013, -0.021, 0.007);
+  const auto source = [](const Vec3& p) { return Source(p, centre); };
+  const FieldTable table = FieldTable::Build(OneGrid(Vec3::Constant(-1.0), Vec3::Constant(1.0), 0.1, 1e-3), Field(source));
+  ASSERT_GT(table.Stats().rejected_cells, 0u);
+  const int n = 20000;
+  const Vec3 a = centre + Vec3(0.9, 0.05, 0.03), b = centre + Vec3(0.15, 0.05, 0.03);
+  const std::vector<Vec3> u = AlongSegment(table, source, a, b, n);
+  double worst = 0.0, second = 0.0;
+  for (int i = 0; i <= n; ++i) {
+    const Vec3 exact = source(a + (b - a) * (static_cast<double>(i) / n));
+    worst = std::max(worst, (u[static_cast<std::size_t>(i)] - exact).cwiseAbs().maxCoeff());
+  }
+  // A smooth blend adds about the table's error times the weight's curvature (1e-3 / h^2, h = 0.1 m).
+  std::vector<Vec3> exact;
+  for (int i = 0; i <= n; ++i) exact.push_back(source(a + (b - a) * (static_cast<double>(i) / n)));
+  second = MaxSecondDifference(exact, (b - a).norm() / n);
+  EXPECT_LT(worst, 5e-3);
+  EXPECT_LT(MaxSecondDifference(u, (b - a).norm() / n), 2.0 * second + 5.0);
 }
 
 TEST(FieldTable, RejectsAnEmptyLayout) {

@@ -68,7 +68,8 @@ TEST(TabulatedField, InterpolationErrorOverTheTableIsBounded) {
     tabulated.Velocity(p, u_table, workspace);
     direct.Velocity(p, u_direct, workspace);
     Eigen::ArrayXi missed(n);
-    const Eigen::Index missed_count = tabulated.Table()->Interpolate(p, u_direct, missed);
+    Eigen::ArrayXd direct_weight(n);
+    const Eigen::Index missed_count = tabulated.Table()->Interpolate(p, u_direct, missed, direct_weight);
     double worst = 0.0, rms = 0.0;
     direct.Velocity(p, u_direct, workspace);
     for (int i = 0; i < n; ++i) {
@@ -77,11 +78,16 @@ TEST(TabulatedField, InterpolationErrorOverTheTableIsBounded) {
       rms += e * e;
     }
     rms = std::sqrt(rms / n);
+    double direct_share = 0.0;
+    for (Eigen::Index k = 0; k < missed_count; ++k) direct_share += direct_weight(k);
     std::cout << "grid h = " << grid.spacing_m << " m: " << missed_count << " of " << n
-              << " points evaluated directly; error per unit V: max " << worst << ", rms " << rms << "\n";
+              << " points evaluated (in part) directly, direct share " << direct_share << "; error per unit V: max " << worst << ", rms " << rms << "\n";
     // Accepted cells met the tolerance at their centres; between centres the error may be a few times that.
     EXPECT_LT(worst, 5.0 * options.field_table.tolerance);
-    EXPECT_LT(missed_count, n / 4);
+    // The share left to direct evaluation; the points that need a direct evaluation at all
+    // include those of the blend bands around refused cells (a few cells each).
+    EXPECT_LT(direct_share, n / 4);
+    EXPECT_LT(missed_count, n / 3);
   }
 }
 
