@@ -29,6 +29,22 @@ const trajectory::StoreCase& FinnedCase() {
   return store_case;
 }
 
+/// Counts the nearest-point queries a distance makes (the unit of work of the clearance evaluation).
+class CountingSurface final : public clearance::ClearanceSurface {
+ public:
+  explicit CountingSurface(const clearance::ClearanceSurface& surface) : surface_(surface) {}
+  clearance::SurfacePoint Closest(const Vec3& p_A) const override {
+    ++queries_;
+    return surface_.Closest(p_A);
+  }
+  const clearance::Aabb& Bounds() const override { return surface_.Bounds(); }
+  long Queries() const { return queries_; }
+
+ private:
+  const clearance::ClearanceSurface& surface_;
+  mutable long queries_ = 0;
+};
+
 /// Ballistic drop from the release state, pitching nose up at 20 deg/s.
 clearance::StorePose DropPose(double t) {
   const auto& c = FinnedCase();
@@ -51,6 +67,9 @@ void BM_StoreToComponentDistance(benchmark::State& state) {
   const auto& component = model.Components().at(static_cast<std::size_t>(state.range(0)));
   const clearance::StorePose pose = DropPose(0.0);
   for (auto _ : state) benchmark::DoNotOptimize(model.Store().DistanceTo(*component.surface, pose).signed_distance_m);
+  const CountingSurface counting(*component.surface);
+  benchmark::DoNotOptimize(model.Store().DistanceTo(counting, pose).signed_distance_m);
+  state.counters["closest_queries"] = static_cast<double>(counting.Queries());
   state.SetLabel(component.name);
 }
 BENCHMARK(BM_StoreToComponentDistance)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);

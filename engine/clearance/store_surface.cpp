@@ -88,12 +88,23 @@ Vec3 StoreSurface::FinPoint_B(const FinPlate& fin, double u, double v) const {
   return BodyPoint_B(leading_edge + u * chord, radius, fin.span_direction_B);
 }
 
+SurfacePoint StoreSurface::ClosestNear(const ClearanceSurface& surface, const Vec3& p_A, KnownPoint& known) {
+  const SurfacePoint hit =
+      known.valid ? surface.ClosestWithin(p_A, known.distance_m + (p_A - known.p_A).norm()) : surface.Closest(p_A);
+  known = {true, p_A, std::abs(hit.signed_distance_m)};
+  return hit;
+}
+
+Vec3 StoreSurface::RingCenter_A(const StorePose& pose, double s_m) const {
+  return pose.p_AO_A + pose.R_AB * BodyPoint_B(s_m, 0.0, Vec3::UnitY());
+}
+
 StoreSurface::Candidate StoreSurface::RingDistance(const ClearanceSurface& surface, const StorePose& pose,
-                                                   double s_m, const SurfacePoint* center_hit) const {
+                                                   double s_m, const SurfacePoint& center_hit) const {
   const Vec3 aft_A = -pose.R_AB.col(0);
-  const Vec3 center_A = pose.p_AO_A + pose.R_AB * BodyPoint_B(s_m, 0.0, Vec3::UnitY());
+  const Vec3 center_A = RingCenter_A(pose, s_m);
   const double r = meridian_.Radius(s_m);
-  const SurfacePoint from_center = center_hit ? *center_hit : surface.Closest(center_A);
+  const SurfacePoint& from_center = center_hit;
   if (r <= 0.0) return {from_center.signed_distance_m, center_A, from_center.p_A};
   // The ring point facing the surface's nearest point is the ring's nearest point for a plane, a
   // sphere or a parallel cylinder; re-aiming at the nearest point of that ring point converges
@@ -105,9 +116,10 @@ StoreSurface::Candidate StoreSurface::RingDistance(const ClearanceSurface& surfa
   };
   Vec3 radial_A = radial_toward(from_center.p_A);
   Candidate best{std::numeric_limits<double>::infinity(), center_A, from_center.p_A};
+  KnownPoint known{true, center_A, std::abs(from_center.signed_distance_m)};
   for (int iteration = 0; iteration < 4; ++iteration) {
     const Vec3 ring_A = center_A + r * radial_A;
-    const SurfacePoint hit = surface.Closest(ring_A);
+    const SurfacePoint hit = ClosestNear(surface, ring_A, known);
     if (!(hit.signed_distance_m < best.distance)) break;
     best = {hit.signed_distance_m, ring_A, hit.p_A};
     const Vec3 next_A = radial_toward(hit.p_A);
@@ -121,9 +133,9 @@ StoreSurface::Candidate StoreSurface::RingDistance(const ClearanceSurface& surfa
 }
 
 StoreSurface::Candidate StoreSurface::FinDistance(const ClearanceSurface& surface, const StorePose& pose,
-                                                  const FinPlate& fin, double u, double v) const {
+                                                  const FinPlate& fin, double u, double v, KnownPoint& known) const {
   const Vec3 mid_A = pose.p_AO_A + pose.R_AB * FinPoint_B(fin, u, v);
-  const SurfacePoint hit = surface.Closest(mid_A);
+  const SurfacePoint hit = ClosestNear(surface, mid_A, known);
   const Vec3 offset = hit.p_A - mid_A;
   const double length = offset.norm();
   const Vec3 toward = length > 1e-300 ? Vec3(offset / length) : Vec3::Zero();
@@ -146,9 +158,10 @@ StoreSurface::Candidate StoreSurface::BodyDistance(const ClearanceSurface& surfa
   };
   // On the stack for the usual station counts: no allocation per integrator step.
   boost::container::small_vector<StationBound, 48> order(n);
+  KnownPoint known;  // the previous station's center
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 center_A = pose.p_AO_A + stations[i] * aft_A + nose_x_B_ * pose.R_AB.col(0);
-    const SurfacePoint hit = surface.Closest(center_A);
+    const SurfacePoint hit = ClosestNear(surface, center_A, known);
     order[i] = {hit.signed_distance_m - meridian_.StationRadii()[i], i, hit};
   }
   std::sort(order.begin(), order.end(), [](const StationBound& a, const StationBound& b) { return a.bound < b.bound; });
@@ -156,7 +169,7 @@ StoreSurface::Candidate StoreSurface::BodyDistance(const ClearanceSurface& surfa
   std::size_t best_station = 0;
   for (const StationBound& station : order) {
     if (station.bound >= best.distance) break;
-    const Candidate c = RingDistance(surface, pose, stations[station.index], &station.center_hit);
+    const Candidate c = RingDistance(surface, pose, stations[station.index], station.center_hit);
     if (c.distance < best.distance) {
       best = c;
       best_station = station.index;
@@ -167,10 +180,31 @@ StoreSurface::Candidate StoreSurface::BodyDistance(const ClearanceSurface& surfa
     const double lo = stations[best_station > 0 ? best_station - 1 : 0];
     const double hi = stations[std::min(best_station + 1, n - 1)];
     if (hi > lo) {
+      // Each trial's ring center starts its query from the previous trial's. The trial Brent
+      // returns is kept, not evaluated again.
+      known = {};
+      double s_kept = std::numeric_limits<double>::quiet_NaN();
+      Candidate kept{std::numeric_limits<double>::infinity(), Vec3::Zero(), Vec3::Zero()};
+      const auto ring_at = [&](double s_m) {
+        const SurfacePoint center_hit = ClosestNear(surface, RingCenter_A(pose, s_m), known);
+        const Candidate c = RingDistance(surface, pose, s_m, center_hit);
+        if (!(c.distance > kept.distance)) {  // Boost's Brent keeps the later of equal trials
+          s_kept = s_m;
+          kept = c;
+        }
+        return c.distance;
+      };
       std::uintmax_t iterations = kBrentIterations;
-      const auto [s, d] = boost::math::tools::brent_find_minima(
-          [&](double s_m) { return RingDistance(surface, pose, s_m).distance; }, lo, hi, kBrentBits, iterations);
-      if (d < best.distance) best = RingDistance(surface, pose, s);
+      const auto [s, d] =
+          boost::math::tools::brent_find_minima(ring_at, lo, hi, kBrentBits, iterations);
+      if (d < best.distance) {
+        if (s == s_kept) {
+          best = kept;
+        } else {
+          KnownPoint fresh;
+          best = RingDistance(surface, pose, s, ClosestNear(surface, RingCenter_A(pose, s), fresh));
+        }
+      }
     }
   }
   return best;
@@ -185,12 +219,17 @@ StoreSurfaceDistance StoreSurface::DistanceTo(const ClearanceSurface& surface, c
   // coordinate-wise refinement of the best plate.
   const FinPlate* best_fin = nullptr;
   double best_u = 0.0, best_v = 0.0;
+  KnownPoint known;  // every fin query starts from the previous one's point
   for (std::size_t k = 0; k < fins_.size(); ++k) {
     const Vec3 sphere_center_A = pose.p_AO_A + pose.R_AB * fin_spheres_[k].center_B;
-    const double bound = surface.Closest(sphere_center_A).signed_distance_m - fin_spheres_[k].radius_m;
+    // Outside the surface's box the center's distance is at least the box's: when that already
+    // rules the plate out, so would the exact bound below (the slack covers rounding).
+    const double box_d2 = surface.Bounds().SquaredDistanceTo(sphere_center_A);
+    if (box_d2 > 0.0 && std::sqrt(box_d2) - fin_spheres_[k].radius_m - 1e-9 >= best.distance) continue;
+    const double bound = ClosestNear(surface, sphere_center_A, known).signed_distance_m - fin_spheres_[k].radius_m;
     if (bound >= best.distance) continue;
     for (const auto& [u, v] : {std::pair{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}, {1.0, 1.0}, {0.5, 0.5}}) {
-      const Candidate c = FinDistance(surface, pose, fins_[k], u, v);
+      const Candidate c = FinDistance(surface, pose, fins_[k], u, v, known);
       if (c.distance < best.distance) {
         best = c;
         best_fin = &fins_[k];
@@ -200,7 +239,19 @@ StoreSurfaceDistance StoreSurface::DistanceTo(const ClearanceSurface& surface, c
     }
   }
   if (best_fin) {
-    const auto fin_distance = [&](double u, double v) { return FinDistance(surface, pose, *best_fin, u, v).distance; };
+    // The last trial of the lowest distance, kept so that Brent's answer is not evaluated again
+    // (Boost's Brent keeps the later of equal trials too).
+    double u_kept = std::numeric_limits<double>::quiet_NaN(), v_kept = u_kept;
+    Candidate kept{std::numeric_limits<double>::infinity(), Vec3::Zero(), Vec3::Zero()};
+    const auto fin_distance = [&](double u, double v) {
+      const Candidate c = FinDistance(surface, pose, *best_fin, u, v, known);
+      if (!(c.distance > kept.distance)) {
+        kept = c;
+        u_kept = u;
+        v_kept = v;
+      }
+      return c.distance;
+    };
     const bool at_corner = best_u != 0.5;
     // A corner beats the points just inside both of its edges: it is the plate's minimum unless the
     // distance falls along an edge, where a one-dimensional search finds it. Otherwise (the plate
@@ -214,13 +265,19 @@ StoreSurfaceDistance StoreSurface::DistanceTo(const ClearanceSurface& surface, c
       for (int coordinate = 0; coordinate < 2; ++coordinate) {
         if (coordinate == 0 ? !falls_along_u : !falls_along_v) continue;
         double& x = coordinate == 0 ? best_u : best_v;
+        kept.distance = std::numeric_limits<double>::infinity();
         std::uintmax_t iterations = kBrentIterations;
         const auto [x_min, d] = boost::math::tools::brent_find_minima(
             [&](double trial) { return coordinate == 0 ? fin_distance(trial, best_v) : fin_distance(best_u, trial); }, 0.0,
             1.0, kFinBrentBits, iterations);
         if (d < best.distance) {
-          best = coordinate == 0 ? FinDistance(surface, pose, *best_fin, x_min, best_v)
-                                 : FinDistance(surface, pose, *best_fin, best_u, x_min);
+          const double u_min = coordinate == 0 ? x_min : best_u, v_min = coordinate == 0 ? best_v : x_min;
+          if (u_min == u_kept && v_min == v_kept) {
+            best = kept;
+          } else {
+            KnownPoint fresh;
+            best = FinDistance(surface, pose, *best_fin, u_min, v_min, fresh);
+          }
           x = x_min;
         }
       }

@@ -87,11 +87,24 @@ class StoreSurface {
   /// The body of revolution's nearest point: rings in order of a cheap bound, then Brent between
   /// the best ring's neighbours.
   Candidate BodyDistance(const ClearanceSurface& surface, const StorePose& pose) const;
-  /// `center_hit`: the surface's nearest point to the ring center, if already known.
+  /// A point whose distance from the surface is known: it bounds the distance of points near
+  /// it (distance to a set is 1-Lipschitz), which lets the surface prune its search
+  /// (ClearanceSurface::ClosestWithin, the same answer as Closest).
+  struct KnownPoint {
+    bool valid = false;
+    Vec3 p_A = Vec3::Zero();
+    double distance_m = 0.0;  ///< unsigned
+  };
+  /// Closest(p_A), pruned by `known` if valid; then `known` is p_A's.
+  static SurfacePoint ClosestNear(const ClearanceSurface& surface, const Vec3& p_A, KnownPoint& known);
+  /// Ring center at station s in A.
+  Vec3 RingCenter_A(const StorePose& pose, double s_m) const;
+  /// `center_hit`: the surface's nearest point to the ring center.
   Candidate RingDistance(const ClearanceSurface& surface, const StorePose& pose, double s_m,
-                         const SurfacePoint* center_hit = nullptr) const;
+                         const SurfacePoint& center_hit) const;
+  /// `known` as in ClosestNear: the fin point's query starts from it and replaces it.
   Candidate FinDistance(const ClearanceSurface& surface, const StorePose& pose, const FinPlate& fin, double u,
-                        double v) const;
+                        double v, KnownPoint& known) const;
 
   struct BoundingSphere {
     Vec3 center_B;

@@ -45,6 +45,14 @@ class ClearanceSurface {
   virtual ~ClearanceSurface() = default;
   /// Nearest surface point to p_A and the signed distance (negative inside the solid).
   virtual SurfacePoint Closest(const Vec3& p_A) const = 0;
+  /// The same point and distance as Closest(p_A), given that the surface is at most
+  /// `upper_bound_m` from p_A (e.g. a nearby query's distance plus the distance between the two
+  /// points: distance to a set is 1-Lipschitz). A surface may use it to prune its search; a
+  /// bound that does not hold costs time, never a different answer.
+  virtual SurfacePoint ClosestWithin(const Vec3& p_A, double upper_bound_m) const {
+    static_cast<void>(upper_bound_m);
+    return Closest(p_A);
+  }
   /// A box containing the whole surface.
   virtual const Aabb& Bounds() const = 0;
 };

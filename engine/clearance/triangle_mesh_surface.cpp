@@ -35,6 +35,16 @@ std::pair<Vec3, int> ClosestOnTriangle(const Vec3& p, const Vec3& a, const Vec3&
   return {a + ab * (vb * denominator) + ac * (vc * denominator), 0};
 }
 
+/// Aabb::SquaredDistanceTo written out per axis, so that it inlines into the traversal.
+inline double BoxSquaredDistance(const Aabb& box, const Vec3& p) {
+  double d2 = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double e = std::max(std::max(box.min_A[k] - p[k], p[k] - box.max_A[k]), 0.0);
+    d2 += e * e;
+  }
+  return d2;
+}
+
 }  // namespace
 
 void OrientOutwards(TriangleMesh& mesh) {
@@ -89,6 +99,11 @@ TriangleMeshSurface::TriangleMeshSurface(TriangleMesh mesh) : mesh_(std::move(me
   std::iota(order_.begin(), order_.end(), 0);
   nodes_.reserve(2 * n / kLeafSize + 2);
   Build(0, static_cast<int>(n));
+  leaf_vertices_A_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& t = mesh_.triangles[order_[i]];
+    leaf_vertices_A_[i] = {v[t[0]], v[t[1]], v[t[2]]};
+  }
 }
 
 int TriangleMeshSurface::Build(int begin, int end) {
@@ -119,34 +134,31 @@ int TriangleMeshSurface::Build(int begin, int end) {
   return index;
 }
 
-SurfacePoint TriangleMeshSurface::Closest(const Vec3& p_A) const {
-  const auto& v = mesh_.vertices_A;
-  double best_d2 = std::numeric_limits<double>::infinity();
-  Vec3 best_point = Vec3::Zero();
-  int best_triangle = -1, best_feature = 0;
+bool TriangleMeshSurface::Search(const Vec3& p_A, double prune_d2, Nearest& nearest) const {
+  double best_d2 = prune_d2;
+  bool found = false;
   int stack[64];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const Node& node = nodes_[stack[--top]];
-    if (node.box.SquaredDistanceTo(p_A) >= best_d2) continue;
+    if (BoxSquaredDistance(node.box, p_A) >= best_d2) continue;
     if (node.count > 0) {
       for (int i = node.first; i < node.first + node.count; ++i) {
-        const auto& t = mesh_.triangles[order_[i]];
-        const auto [q, feature] = ClosestOnTriangle(p_A, v[t[0]], v[t[1]], v[t[2]]);
+        const auto& [a, b, c] = leaf_vertices_A_[i];
+        const auto [q, feature] = ClosestOnTriangle(p_A, a, b, c);
         const double d2 = (p_A - q).squaredNorm();
         if (d2 < best_d2) {
           best_d2 = d2;
-          best_point = q;
-          best_triangle = order_[i];
-          best_feature = feature;
+          nearest = {d2, q, order_[i], feature};
+          found = true;
         }
       }
       continue;
     }
     // Visit the nearer child first so the farther one is more often pruned.
     const int left = node.first, right = node.right;
-    const double dl = nodes_[left].box.SquaredDistanceTo(p_A), dr = nodes_[right].box.SquaredDistanceTo(p_A);
+    const double dl = BoxSquaredDistance(nodes_[left].box, p_A), dr = BoxSquaredDistance(nodes_[right].box, p_A);
     if (dl < dr) {
       if (dr < best_d2) stack[top++] = right;
       stack[top++] = left;
@@ -155,13 +167,33 @@ SurfacePoint TriangleMeshSurface::Closest(const Vec3& p_A) const {
       stack[top++] = right;
     }
   }
-  const auto& t = mesh_.triangles[best_triangle];
-  const Vec3 pseudonormal = best_feature == 0   ? face_normals_[best_triangle]
-                            : best_feature <= 3 ? edge_normals_[best_triangle][best_feature - 1]
-                                                : vertex_normals_[t[best_feature - 4]];
-  const double distance = std::sqrt(best_d2);
-  if (!mesh_.closed) return {distance, best_point};
-  return {(p_A - best_point).dot(pseudonormal) < 0.0 ? -distance : distance, best_point};
+  return found;
+}
+
+SurfacePoint TriangleMeshSurface::Signed(const Vec3& p_A, const Nearest& nearest) const {
+  const auto& t = mesh_.triangles[nearest.triangle];
+  const Vec3 pseudonormal = nearest.feature == 0   ? face_normals_[nearest.triangle]
+                            : nearest.feature <= 3 ? edge_normals_[nearest.triangle][nearest.feature - 1]
+                                                   : vertex_normals_[t[nearest.feature - 4]];
+  const double distance = std::sqrt(nearest.d2);
+  if (!mesh_.closed) return {distance, nearest.point};
+  return {(p_A - nearest.point).dot(pseudonormal) < 0.0 ? -distance : distance, nearest.point};
+}
+
+SurfacePoint TriangleMeshSurface::Closest(const Vec3& p_A) const {
+  Nearest nearest{};
+  Search(p_A, std::numeric_limits<double>::infinity(), nearest);
+  return Signed(p_A, nearest);
+}
+
+SurfacePoint TriangleMeshSurface::ClosestWithin(const Vec3& p_A, double upper_bound_m) const {
+  // Pruning at the bound only drops subtrees and triangles farther than the nearest (the search
+  // order is Closest's), so the same triangle wins. The slack covers rounding in the caller's
+  // bound and in the squared distances (about 1e-15 m here).
+  const double reach_m = upper_bound_m * (1.0 + 1e-9) + 1e-9;
+  Nearest nearest{};
+  if (std::isfinite(reach_m) && Search(p_A, reach_m * reach_m, nearest)) return Signed(p_A, nearest);
+  return Closest(p_A);
 }
 
 }  // namespace storesep::clearance

@@ -30,6 +30,7 @@ class TriangleMeshSurface final : public ClearanceSurface {
   explicit TriangleMeshSurface(TriangleMesh mesh);
 
   SurfacePoint Closest(const Vec3& p_A) const override;
+  SurfacePoint ClosestWithin(const Vec3& p_A, double upper_bound_m) const override;
   const Aabb& Bounds() const override { return nodes_.front().box; }
   const TriangleMesh& Mesh() const { return mesh_; }
 
@@ -41,9 +42,22 @@ class TriangleMeshSurface final : public ClearanceSurface {
     int right;  // inner: right child
   };
   int Build(int begin, int end);
+  /// The nearest triangle among those closer than sqrt(prune_d2), searched in the order of
+  /// Closest (nearer child first), so the winner is the one Closest finds whenever it is closer.
+  /// False if none is.
+  struct Nearest {
+    double d2;
+    Vec3 point;
+    int triangle;
+    int feature;
+  };
+  bool Search(const Vec3& p_A, double prune_d2, Nearest& nearest) const;
+  SurfacePoint Signed(const Vec3& p_A, const Nearest& nearest) const;
 
   TriangleMesh mesh_;
   std::vector<int> order_;
+  /// Vertices of triangle order_[i] at i: a leaf reads its triangles from consecutive memory.
+  std::vector<std::array<Vec3, 3>> leaf_vertices_A_;
   std::vector<Node> nodes_;
   std::vector<Vec3> face_normals_;
   std::vector<std::array<Vec3, 3>> edge_normals_;  // per triangle, edge k from vertex k to k+1
