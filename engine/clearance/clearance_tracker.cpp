@@ -91,19 +91,10 @@ std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const Po
       1.25 * std::max(model_.Store().MaxPointSpeed(pose0), model_.Store().MaxPointSpeed(pose1)) * (t1_s - t0_s);
   std::optional<Contact> earliest;
   // Distances found in this step count only up to a contact inside it: held until the step is done.
-  struct Found {
-    std::size_t component;
-    double t_s;
-    StoreSurfaceDistance distance;
-  };
-  boost::container::small_vector<Found, 32> found;
-  const auto offer = [&](std::size_t component, double t_s, const StoreSurfaceDistance& d) {
-    found.push_back({component, t_s, d});
-  };
+  FoundInStep found;
   const auto& components = model_.Components();
+  const double margin = options_.contact_margin_m;
   for (std::size_t c = 0; c < components.size(); ++c) {
-    LastEvaluation previous = last_[c];
-    last_[c].valid = false;
     const bool counts_at_end = Counts(c, t1_s, pose1);
     // Where the component starts to count, if inside the step (the stroke exclusion ending there):
     // the distance at that moment belongs to the trajectory and may be its minimum.
@@ -119,53 +110,32 @@ std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const Po
       t_start = hi;
     }
     if (t_start > t0_s) {
-      // Excluded for [t0_s, t_start]: only a fin strike counts there.
-      if (const std::optional<Contact> strike = WatchFinStrike(c, t0_s, t_start, pose_at, travel_bound_m)) {
-        offer(c, strike->t_s, Distance(c, pose_at(strike->t_s), StoreParts::kFinsOnly));
+      // Excluded for [t0_s, t_start]: only a fin strike counts there, never a minimum of the miss
+      // distance unless it is a contact.
+      std::optional<Contact> strike;
+      if (model_.Store().Fins().empty()) {
+        last_fins_[c].valid = false;
+      } else {
+        strike = ScanInterval(c, t0_s, t_start, pose_at, pose_at(t_start), travel_bound_m, StoreParts::kFinsOnly, margin,
+                              last_fins_[c], nullptr);
+      }
+      if (strike) {
+        found.push_back({c, strike->t_s, Distance(c, pose_at(strike->t_s), StoreParts::kFinsOnly)});
         if (!earliest || strike->t_s < earliest->t_s) earliest = strike;
       }
     }
-    if (!counts_at_end) continue;
+    if (!counts_at_end) {
+      last_[c].valid = false;
+      continue;
+    }
     LatchTravel(c, t_start);
     // A component that was not closing at the step's start and that no store point can reach
-    // within the step closer than its recorded minimum or the contact margin (its lower bound at
-    // the step's end, less the farthest any store point moves) needs no exact distance this step.
-    const bool same_start = previous.valid && previous.t_s == t_start;
-    const bool closing = same_start && previous.rate_mps < 0.0;
-    const double bound = model_.Store().LowerBound(components[c].surface->Bounds(), pose1) - travel_bound_m;
-    if (!closing && bound > std::max(minima_[c].distance_m, options_.contact_margin_m)) continue;
-
-    const StoreSurfaceDistance d1 = Distance(c, pose1);
-    double t_low = t1_s, d_low = d1.signed_distance_m;
-    offer(c, t1_s, d1);
-    if (!same_start) {
-      // Not evaluated at the start (skipped, or only counting from there): its rate there tells
-      // whether the minimum may be inside.
-      const StoreSurfaceDistance d0 = Distance(c, pose_at(t_start));
-      offer(c, t_start, d0);
-      previous = {true, t_start, d0.signed_distance_m, d0.rate_mps};
-      if (d0.signed_distance_m < d_low) {
-        t_low = t_start;
-        d_low = d0.signed_distance_m;
-      }
-    }
-    if (previous.rate_mps < 0.0 && d1.rate_mps > 0.0 && t1_s > t_start) {
-      // The distance turned from closing to opening inside the step: its minimum is interior.
-      std::uintmax_t iterations = kTimeBrentIterations;
-      const auto [t_min, d_min] = boost::math::tools::brent_find_minima(
-          [&](double t) { return Distance(c, pose_at(t)).signed_distance_m; }, t_start, t1_s, kTimeBrentBits,
-          iterations);
-      if (d_min < d_low) {
-        offer(c, t_min, Distance(c, pose_at(t_min)));
-        t_low = t_min;
-        d_low = d_min;
-      }
-    }
-    last_[c] = {true, t1_s, d1.signed_distance_m, d1.rate_mps};
-    if (d_low <= options_.contact_margin_m) {
-      const std::optional<Contact> contact = LocateContact(c, t_start, t_low, pose_at);
-      if (contact && (!earliest || contact->t_s < earliest->t_s)) earliest = contact;
-    }
+    // within the step closer than its recorded minimum or the contact margin needs no exact
+    // distance this step.
+    const std::optional<Contact> contact =
+        ScanInterval(c, t_start, t1_s, pose_at, pose1, travel_bound_m, StoreParts::kBodyAndFins,
+                     std::max(minima_[c].distance_m, margin), last_[c], &found);
+    if (contact && (!earliest || contact->t_s < earliest->t_s)) earliest = contact;
   }
   const double t_last = earliest ? earliest->t_s : t1_s;
   for (const Found& f : found) {
@@ -181,60 +151,84 @@ std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const Po
   return earliest;
 }
 
-std::optional<Contact> ClearanceTracker::LocateContact(std::size_t component, double t0_s, double t_hit_s,
-                                                       const PoseAt& pose_at, StoreParts parts) const {
+std::optional<Contact> ClearanceTracker::ScanInterval(std::size_t component, double t0_s, double t1_s,
+                                                      const PoseAt& pose_at, const StorePose& pose1,
+                                                      double travel_bound_m, StoreParts parts, double skip_above_m,
+                                                      LastEvaluation& last, FoundInStep* found) {
+  LastEvaluation previous = last;
+  last.valid = false;
   const double margin = options_.contact_margin_m;
-  // Already within the margin where it starts to count: the contact is there.
-  const StorePose pose0 = pose_at(t0_s);
-  if (Distance(component, pose0, parts).signed_distance_m <= margin) {
-    return Contact{component, t0_s, Distance(component, pose0, parts).p_A_on_store};
-  }
-  double lo = t0_s, hi = t_hit_s;
-  for (int i = 0; i < kContactBisections && hi - lo > 1e-14; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (Distance(component, pose_at(mid), parts).signed_distance_m > margin ? lo : hi) = mid;
-  }
-  return Contact{component, hi, Distance(component, pose_at(hi), parts).p_A_on_store};
-}
-
-std::optional<Contact> ClearanceTracker::WatchFinStrike(std::size_t component, double t0_s, double t1_s,
-                                                        const PoseAt& pose_at, double travel_bound_m) {
-  LastEvaluation previous = last_fins_[component];
-  last_fins_[component].valid = false;
-  if (model_.Store().Fins().empty()) return std::nullopt;
-  const double margin = options_.contact_margin_m;
-  const StorePose pose1 = pose_at(t1_s);
   const bool same_start = previous.valid && previous.t_s == t0_s;
   const bool closing = same_start && previous.rate_mps < 0.0;
+  // Its lower bound at the interval's end, less the farthest any store point moves in the step.
   const double bound =
-      model_.Store().LowerBound(model_.Components()[component].surface->Bounds(), pose1, StoreParts::kFinsOnly) -
-      travel_bound_m;
-  if (!closing && bound > margin) return std::nullopt;
+      model_.Store().LowerBound(model_.Components()[component].surface->Bounds(), pose1, parts) - travel_bound_m;
+  if (!closing && bound > skip_above_m) return std::nullopt;
 
-  const auto fin_distance = [&](double t) { return Distance(component, pose_at(t), StoreParts::kFinsOnly); };
-  const StoreSurfaceDistance d1 = fin_distance(t1_s);
+  const auto record = [&](double t_s, const StoreSurfaceDistance& d) {
+    if (found) found->push_back({component, t_s, d});
+  };
+  const StoreSurfaceDistance d1 = Distance(component, pose1, parts);
   double t_low = t1_s, d_low = d1.signed_distance_m;
+  record(t1_s, d1);
   if (!same_start) {
-    const StoreSurfaceDistance d0 = fin_distance(t0_s);
+    // Not evaluated at the start (skipped, or only counting from there): its rate there tells
+    // whether the minimum may be inside.
+    const StoreSurfaceDistance d0 = Distance(component, pose_at(t0_s), parts);
+    record(t0_s, d0);
     previous = {true, t0_s, d0.signed_distance_m, d0.rate_mps};
     if (d0.signed_distance_m < d_low) {
       t_low = t0_s;
       d_low = d0.signed_distance_m;
     }
   }
-  if (previous.rate_mps < 0.0 && d1.rate_mps > 0.0 && d_low > margin) {
-    // Closing, then opening inside the step: a fin may have touched and come away again.
+  // Closing, then opening inside the interval: the minimum is interior. A fin watch (nothing
+  // recorded) needs it only while no contact is known; a counting component's minimum is a result.
+  if (previous.rate_mps < 0.0 && d1.rate_mps > 0.0 && t1_s > t0_s && (found || d_low > margin)) {
+    // Brent's answer is its lowest trial (the later of equal ones): kept, not evaluated again.
+    double t_kept = std::numeric_limits<double>::quiet_NaN();
+    StoreSurfaceDistance kept{std::numeric_limits<double>::infinity(), Vec3::Zero(), Vec3::Zero(), 0.0};
+    const auto distance_at = [&](double t) {
+      const StoreSurfaceDistance d = Distance(component, pose_at(t), parts);
+      if (!(d.signed_distance_m > kept.signed_distance_m)) {
+        kept = d;
+        t_kept = t;
+      }
+      return d.signed_distance_m;
+    };
     std::uintmax_t iterations = kTimeBrentIterations;
-    const auto [t_min, d_min] = boost::math::tools::brent_find_minima(
-        [&](double t) { return fin_distance(t).signed_distance_m; }, t0_s, t1_s, kTimeBrentBits, iterations);
+    const auto [t_min, d_min] =
+        boost::math::tools::brent_find_minima(distance_at, t0_s, t1_s, kTimeBrentBits, iterations);
     if (d_min < d_low) {
+      if (found) record(t_min, t_min == t_kept ? kept : Distance(component, pose_at(t_min), parts));
       t_low = t_min;
       d_low = d_min;
     }
   }
-  last_fins_[component] = {true, t1_s, d1.signed_distance_m, d1.rate_mps};
+  last = {true, t1_s, d1.signed_distance_m, d1.rate_mps};
   if (d_low > margin) return std::nullopt;
-  return LocateContact(component, t0_s, t_low, pose_at, StoreParts::kFinsOnly);
+  return LocateContact(component, t0_s, t_low, pose_at, parts);
+}
+
+std::optional<Contact> ClearanceTracker::LocateContact(std::size_t component, double t0_s, double t_hit_s,
+                                                       const PoseAt& pose_at, StoreParts parts) const {
+  const double margin = options_.contact_margin_m;
+  // Already within the margin where it starts to count: the contact is there.
+  const StoreSurfaceDistance d0 = Distance(component, pose_at(t0_s), parts);
+  if (d0.signed_distance_m <= margin) return Contact{component, t0_s, d0.p_A_on_store};
+  double lo = t0_s, hi = t_hit_s;
+  std::optional<StoreSurfaceDistance> at_hi;  // the last trial that moved hi, if any
+  for (int i = 0; i < kContactBisections && hi - lo > 1e-14; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    const StoreSurfaceDistance d = Distance(component, pose_at(mid), parts);
+    if (d.signed_distance_m > margin) {
+      lo = mid;
+    } else {
+      hi = mid;
+      at_hi = d;
+    }
+  }
+  return Contact{component, hi, (at_hi ? *at_hi : Distance(component, pose_at(hi), parts)).p_A_on_store};
 }
 
 ClearanceSample ClearanceTracker::Sample(double t_s, const StorePose& pose) const {

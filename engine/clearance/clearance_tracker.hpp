@@ -14,6 +14,8 @@
 #include <optional>
 #include <vector>
 
+#include <boost/container/small_vector.hpp>
+
 #include "engine/clearance/airframe_clearance_model.hpp"
 #include "engine/clearance/clearance_options.hpp"
 #include "engine/clearance/separation_criteria.hpp"
@@ -85,11 +87,23 @@ class ClearanceTracker {
   /// counts from t0_s.
   std::optional<Contact> LocateContact(std::size_t component, double t0_s, double t_hit_s, const PoseAt& pose_at,
                                        StoreParts parts = StoreParts::kBodyAndFins) const;
-  /// A carrying component while it does not count: contact of the store's fins with it during
-  /// [t0_s, t1_s], found like any contact (rate sign change, Brent, bisection) but never a minimum
-  /// of the miss distance unless it is a contact. `travel_bound_m` as in Step.
-  std::optional<Contact> WatchFinStrike(std::size_t component, double t0_s, double t1_s, const PoseAt& pose_at,
-                                        double travel_bound_m);
+  struct Found {
+    std::size_t component;
+    double t_s;
+    StoreSurfaceDistance distance;
+  };
+  using FoundInStep = boost::container::small_vector<Found, 32>;
+  /// One component over [t0_s, t1_s] (pose1 at t1_s): skipped when it was not closing at t0_s
+  /// and its lower bound less `travel_bound_m` (the farthest any store point moves in the step)
+  /// exceeds `skip_above_m`; otherwise its distance of `parts` at the ends (at t0_s only if
+  /// `last` is not from there), Brent's method inside when the rate turns from closing to
+  /// opening, and the contact if the margin is reached. With `found`, the component counts:
+  /// every distance found goes there (candidate minima). Without, it is a carrying component's
+  /// fin watch during the stroke exclusion: only a contact matters. `last` is this scan's record
+  /// of the component's latest evaluation, updated.
+  std::optional<Contact> ScanInterval(std::size_t component, double t0_s, double t1_s, const PoseAt& pose_at,
+                                      const StorePose& pose1, double travel_bound_m, StoreParts parts,
+                                      double skip_above_m, LastEvaluation& last, FoundInStep* found);
 
   const AirframeClearanceModel& model_;
   ClearanceOptions options_;
@@ -101,7 +115,7 @@ class ClearanceTracker {
   double travel_reached_s_ = std::numeric_limits<double>::infinity();
   std::vector<ComponentMinimum> minima_;
   std::vector<LastEvaluation> last_;
-  std::vector<LastEvaluation> last_fins_;  ///< WatchFinStrike's, per component
+  std::vector<LastEvaluation> last_fins_;  ///< the fin watch's, per component
   mutable long evaluations_ = 0;
 };
 
