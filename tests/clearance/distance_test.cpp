@@ -1,6 +1,7 @@
 // Distances between simple shapes against closed forms and independent brute-force references:
 // point and store to plane, box, parallel bodies of revolution, NACA-section wing.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -197,6 +198,110 @@ TEST(WingMeshDistance, PylonMeshSidesAndTip) {
   EXPECT_NEAR(left.Closest(Vec3(-5.6, -2.5, 0.15)).signed_distance_m, 0.5 - half_max, 1e-6);
   EXPECT_NEAR(right.Closest(Vec3(-5.6, 2.0, 0.5)).signed_distance_m, 0.2, 1e-9);
   EXPECT_LT(right.Closest(Vec3(-5.6, 2.0, 0.1)).signed_distance_m, 0.0);
+}
+
+/// Distance from p to triangle abc by a different route than the mesh's region tests: the plane
+/// projection if it falls inside (barycentric coordinates), else the nearest of the three edges.
+double BruteForceTriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = (b - a).cross(c - a).normalized();
+  const Vec3 q = p - (p - a).dot(n) * n;
+  const auto inside = [&](const Vec3& u, const Vec3& v) { return (v - u).cross(q - u).dot(n) >= 0.0; };
+  if (inside(a, b) && inside(b, c) && inside(c, a)) return std::abs((p - a).dot(n));
+  const auto segment = [&](const Vec3& u, const Vec3& v) {
+    const double w = std::clamp((p - u).dot(v - u) / (v - u).squaredNorm(), 0.0, 1.0);
+    return (p - (u + w * (v - u))).norm();
+  };
+  return std::min({segment(a, b), segment(b, c), segment(c, a)});
+}
+
+/// Forwards Closest only, so every query is the unpruned search (ClosestWithin's default).
+class UnprunedSurface final : public ClearanceSurface {
+ public:
+  explicit UnprunedSurface(const ClearanceSurface& surface) : surface_(surface) {}
+  SurfacePoint Closest(const Vec3& p_A) const override { return surface_.Closest(p_A); }
+  const Aabb& Bounds() const override { return surface_.Bounds(); }
+
+ private:
+  const ClearanceSurface& surface_;
+};
+
+/// A swept, tapered wing with a pylon station, as the airframe's clearance mesh.
+TriangleMeshSurface SweptWing() {
+  geometry::WingDescription wing;
+  wing.root_leading_edge_xi_m = -6.0;
+  wing.stations = {{0.0, 0.0, 4.9, 0.0}, {5.3, 5.3, 1.5, 0.0}};
+  wing.dihedral_rad = {0.05};
+  wing.thickness.naca4_thickness_ratio = 0.06;
+  return TriangleMeshSurface(MakeWingMesh(wing, {1.8}));
+}
+
+/// Points about the wing from a fixed linear congruential sequence (the same on every platform).
+std::vector<Vec3> PointsAbout(const Aabb& box, int count) {
+  std::vector<Vec3> points;
+  std::uint64_t state = 12345;
+  const auto uniform = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  const Vec3 lo = box.min_A - Vec3::Constant(1.0), hi = box.max_A + Vec3::Constant(1.0);
+  for (int i = 0; i < count; ++i) points.emplace_back(lo + Vec3(uniform(), uniform(), uniform()).cwiseProduct(hi - lo));
+  return points;
+}
+
+TEST(MeshNearestQuery, ClosestIsTheBruteForceNearestAndClosestWithinTheSamePoint) {
+  const TriangleMeshSurface wing = SweptWing();
+  const TriangleMesh& mesh = wing.Mesh();
+  for (const Vec3& p : PointsAbout(wing.Bounds(), 300)) {
+    double brute = std::numeric_limits<double>::infinity();
+    for (const auto& t : mesh.triangles) {
+      brute = std::min(brute, BruteForceTriangleDistance(p, mesh.vertices_A[t[0]], mesh.vertices_A[t[1]], mesh.vertices_A[t[2]]));
+    }
+    const SurfacePoint exact = wing.Closest(p);
+    ASSERT_NEAR(std::abs(exact.signed_distance_m), brute, 1e-12) << p.transpose();
+    // A bound that holds, tight or loose, prunes to the same triangle; one that does not (0) only
+    // costs the full search.
+    for (double upper_bound : {brute, brute + 1e-6, brute + 0.3, 4.0 * brute + 1.0, 0.0}) {
+      const SurfacePoint pruned = wing.ClosestWithin(p, upper_bound);
+      EXPECT_EQ(pruned.signed_distance_m, exact.signed_distance_m) << p.transpose() << " bound " << upper_bound;
+      EXPECT_EQ(pruned.p_A, exact.p_A) << p.transpose() << " bound " << upper_bound;
+    }
+  }
+}
+
+TEST(MeshNearestQuery, StoreDistanceIsBitIdenticalToTheUnprunedSearch) {
+  // The finned store below the swept wing at attitudes from level to steep: the queries the store
+  // surface prunes by nearby known distances must give exactly the unpruned search's answer.
+  const TriangleMeshSurface wing = SweptWing();
+  const UnprunedSurface unpruned(wing);
+  geometry::EmpennageDescription fins;
+  fins.layout = geometry::EmpennageLayout::kCruciform;
+  fins.roll_rad = std::numbers::pi / 4.0;
+  fins.station_aft_of_nose_m = 2.2;
+  fins.body_radius_m = 0.19;
+  fins.semispan_m = 0.45;
+  fins.planform.root_chord_m = 0.35;
+  fins.planform.tip_chord_m = 0.15;
+  fins.planform.leading_edge_sweep_rad = 0.6;
+  const StoreSurface store(OgiveCylinderProfile(0.19, 0.76, 2.44), 1.2, fins, 0.01);
+  int compared = 0;
+  for (double depth : {0.35, 0.6, 1.5}) {
+    for (double pitch_deg : {-20.0, 0.0, 7.0, 35.0, 80.0}) {
+      for (double yaw_deg : {0.0, 30.0}) {
+        StorePose pose = Pose(Vec3(-9.0, -1.8, depth), pitch_deg * std::numbers::pi / 180.0, yaw_deg * std::numbers::pi / 180.0);
+        pose.v_AO_A = Vec3(0.5, 0.0, 3.0);
+        pose.w_AB_B = Vec3(0.1, 0.5, -0.2);
+        for (StoreParts parts : {StoreParts::kBodyAndFins, StoreParts::kFinsOnly}) {
+          const StoreSurfaceDistance a = store.DistanceTo(wing, pose, parts), b = store.DistanceTo(unpruned, pose, parts);
+          EXPECT_EQ(a.signed_distance_m, b.signed_distance_m) << depth << " " << pitch_deg << " " << yaw_deg;
+          EXPECT_EQ(a.p_A_on_store, b.p_A_on_store);
+          EXPECT_EQ(a.p_A_on_surface, b.p_A_on_surface);
+          EXPECT_EQ(a.rate_mps, b.rate_mps);
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 60);
 }
 
 }  // namespace
