@@ -35,16 +35,6 @@ std::pair<Vec3, int> ClosestOnTriangle(const Vec3& p, const Vec3& a, const Vec3&
   return {a + ab * (vb * denominator) + ac * (vc * denominator), 0};
 }
 
-/// Aabb::SquaredDistanceTo written out per axis, so that it inlines into the traversal.
-inline double BoxSquaredDistance(const Aabb& box, const Vec3& p) {
-  double d2 = 0.0;
-  for (int k = 0; k < 3; ++k) {
-    const double e = std::max(std::max(box.min_A[k] - p[k], p[k] - box.max_A[k]), 0.0);
-    d2 += e * e;
-  }
-  return d2;
-}
-
 }  // namespace
 
 void OrientOutwards(TriangleMesh& mesh) {
@@ -99,11 +89,6 @@ TriangleMeshSurface::TriangleMeshSurface(TriangleMesh mesh) : mesh_(std::move(me
   std::iota(order_.begin(), order_.end(), 0);
   nodes_.reserve(2 * n / kLeafSize + 2);
   Build(0, static_cast<int>(n));
-  leaf_vertices_A_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& t = mesh_.triangles[order_[i]];
-    leaf_vertices_A_[i] = {v[t[0]], v[t[1]], v[t[2]]};
-  }
 }
 
 int TriangleMeshSurface::Build(int begin, int end) {
@@ -135,30 +120,33 @@ int TriangleMeshSurface::Build(int begin, int end) {
 }
 
 bool TriangleMeshSurface::Search(const Vec3& p_A, double prune_d2, Nearest& nearest) const {
+  const auto& v = mesh_.vertices_A;
   double best_d2 = prune_d2;
-  bool found = false;
+  Vec3 best_point = Vec3::Zero();
+  int best_triangle = -1, best_feature = 0;
   int stack[64];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const Node& node = nodes_[stack[--top]];
-    if (BoxSquaredDistance(node.box, p_A) >= best_d2) continue;
+    if (node.box.SquaredDistanceTo(p_A) >= best_d2) continue;
     if (node.count > 0) {
       for (int i = node.first; i < node.first + node.count; ++i) {
-        const auto& [a, b, c] = leaf_vertices_A_[i];
-        const auto [q, feature] = ClosestOnTriangle(p_A, a, b, c);
+        const auto& t = mesh_.triangles[order_[i]];
+        const auto [q, feature] = ClosestOnTriangle(p_A, v[t[0]], v[t[1]], v[t[2]]);
         const double d2 = (p_A - q).squaredNorm();
         if (d2 < best_d2) {
           best_d2 = d2;
-          nearest = {d2, q, order_[i], feature};
-          found = true;
+          best_point = q;
+          best_triangle = order_[i];
+          best_feature = feature;
         }
       }
       continue;
     }
     // Visit the nearer child first so the farther one is more often pruned.
     const int left = node.first, right = node.right;
-    const double dl = BoxSquaredDistance(nodes_[left].box, p_A), dr = BoxSquaredDistance(nodes_[right].box, p_A);
+    const double dl = nodes_[left].box.SquaredDistanceTo(p_A), dr = nodes_[right].box.SquaredDistanceTo(p_A);
     if (dl < dr) {
       if (dr < best_d2) stack[top++] = right;
       stack[top++] = left;
@@ -167,7 +155,9 @@ bool TriangleMeshSurface::Search(const Vec3& p_A, double prune_d2, Nearest& near
       stack[top++] = right;
     }
   }
-  return found;
+  if (best_triangle < 0) return false;
+  nearest = {best_d2, best_point, best_triangle, best_feature};
+  return true;
 }
 
 SurfacePoint TriangleMeshSurface::Signed(const Vec3& p_A, const Nearest& nearest) const {

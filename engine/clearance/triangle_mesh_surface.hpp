@@ -56,8 +56,6 @@ class TriangleMeshSurface final : public ClearanceSurface {
 
   TriangleMesh mesh_;
   std::vector<int> order_;
-  /// Vertices of triangle order_[i] at i: a leaf reads its triangles from consecutive memory.
-  std::vector<std::array<Vec3, 3>> leaf_vertices_A_;
   std::vector<Node> nodes_;
   std::vector<Vec3> face_normals_;
   std::vector<std::array<Vec3, 3>> edge_normals_;  // per triangle, edge k from vertex k to k+1
