@@ -119,9 +119,9 @@ int TriangleMeshSurface::Build(int begin, int end) {
   return index;
 }
 
-SurfacePoint TriangleMeshSurface::Closest(const Vec3& p_A) const {
+bool TriangleMeshSurface::Search(const Vec3& p_A, double prune_d2, Nearest& nearest) const {
   const auto& v = mesh_.vertices_A;
-  double best_d2 = std::numeric_limits<double>::infinity();
+  double best_d2 = prune_d2;
   Vec3 best_point = Vec3::Zero();
   int best_triangle = -1, best_feature = 0;
   int stack[64];
@@ -155,13 +155,35 @@ SurfacePoint TriangleMeshSurface::Closest(const Vec3& p_A) const {
       stack[top++] = right;
     }
   }
-  const auto& t = mesh_.triangles[best_triangle];
-  const Vec3 pseudonormal = best_feature == 0   ? face_normals_[best_triangle]
-                            : best_feature <= 3 ? edge_normals_[best_triangle][best_feature - 1]
-                                                : vertex_normals_[t[best_feature - 4]];
-  const double distance = std::sqrt(best_d2);
-  if (!mesh_.closed) return {distance, best_point};
-  return {(p_A - best_point).dot(pseudonormal) < 0.0 ? -distance : distance, best_point};
+  if (best_triangle < 0) return false;
+  nearest = {best_d2, best_point, best_triangle, best_feature};
+  return true;
+}
+
+SurfacePoint TriangleMeshSurface::Signed(const Vec3& p_A, const Nearest& nearest) const {
+  const auto& t = mesh_.triangles[nearest.triangle];
+  const Vec3 pseudonormal = nearest.feature == 0   ? face_normals_[nearest.triangle]
+                            : nearest.feature <= 3 ? edge_normals_[nearest.triangle][nearest.feature - 1]
+                                                   : vertex_normals_[t[nearest.feature - 4]];
+  const double distance = std::sqrt(nearest.d2);
+  if (!mesh_.closed) return {distance, nearest.point};
+  return {(p_A - nearest.point).dot(pseudonormal) < 0.0 ? -distance : distance, nearest.point};
+}
+
+SurfacePoint TriangleMeshSurface::Closest(const Vec3& p_A) const {
+  Nearest nearest{};
+  Search(p_A, std::numeric_limits<double>::infinity(), nearest);
+  return Signed(p_A, nearest);
+}
+
+SurfacePoint TriangleMeshSurface::ClosestWithin(const Vec3& p_A, double upper_bound_m) const {
+  // Pruning at the bound only drops subtrees and triangles farther than the nearest (the search
+  // order is Closest's), so the same triangle wins. The slack covers rounding in the caller's
+  // bound and in the squared distances (about 1e-15 m here).
+  const double reach_m = upper_bound_m * (1.0 + 1e-9) + 1e-9;
+  Nearest nearest{};
+  if (std::isfinite(reach_m) && Search(p_A, reach_m * reach_m, nearest)) return Signed(p_A, nearest);
+  return Closest(p_A);
 }
 
 }  // namespace storesep::clearance
