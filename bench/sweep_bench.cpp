@@ -12,6 +12,7 @@
 #include <benchmark/benchmark.h>
 #include <tbb/task_arena.h>
 
+#include "engine/assembly/airframe_flow_options.hpp"
 #include "engine/assembly/store_case_assembly.hpp"
 #include "engine/config/config_reader.hpp"
 #include "engine/trajectory/simulate.hpp"
@@ -152,6 +153,38 @@ void BM_AirframeFlowBuild(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(BuildAirframeFlow(*loaded.configuration));
 }
 BENCHMARK(BM_AirframeFlowBuild)->Unit(benchmark::kMillisecond);
+
+// A flow of a sweep after the first of its Mach number: the wing-pylon solution is shared
+// (WingSolutionCache), so what remains is the body source fits, the placement, the thickness strips
+// and the wing-pylon field at this alpha. Argument: 0 fits the bodies (BuildAirframeFlow alone),
+// 1 takes them from the study's warm flow::BodySourceFitCache (CachedFlowBuilder).
+// Compare with BM_BodySourceFits.
+void BM_AirframeFlowBuildSharedWing(benchmark::State& state) {
+  const auto loaded = config::LoadConfiguration(kSource / "configs/single_sc_finned.json");
+  const auto first = BuildAirframeFlow(*loaded.configuration);
+  flow::BodySourceFitCache fits;
+  flow::BodySourceFitCache* cache = state.range(0) == 1 ? &fits : nullptr;
+  for (auto _ : state) benchmark::DoNotOptimize(BuildAirframeFlow(*loaded.configuration, first->WingPylon().Solution(), cache));
+}
+BENCHMARK(BM_AirframeFlowBuildSharedWing)->ArgName("cached_fits")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The body source fits alone of one flow of configs/single_sc_finned.json (each distinct shape once,
+// as AirframeFlow::Build fits them).
+void BM_BodySourceFits(benchmark::State& state) {
+  const auto loaded = config::LoadConfiguration(kSource / "configs/single_sc_finned.json");
+  const config::Configuration& c = *loaded.configuration;
+  const flow::AirframeFlowOptions options = assembly::AirframeFlowOptionsFor(c);
+  for (auto _ : state) {
+    for (const auto& [name, shape] : c.airframe.shapes) {
+      flow::SourceFitParams params = options.source_fit;
+      params.first_source_fraction = shape.sources.first_source_s_over_length;
+      params.spacing_fraction = shape.sources.spacing_over_local_radius;
+      benchmark::DoNotOptimize(flow::FitBodySources(geometry::BodyProfile(shape.profile), c.flight.mach, params).Sources().size());
+    }
+  }
+  state.counters["shapes"] = static_cast<double>(c.airframe.shapes.size());
+}
+BENCHMARK(BM_BodySourceFits)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace storesep::sweep

@@ -26,6 +26,7 @@ set(storesep_gcc105593_sources
   flow_reference_bodies_test tests/flow/reference_bodies_test.cpp
   flow_packet_atan2_test tests/flow/packet_atan2_test.cpp
   flow_airframe_flow_test tests/flow_field/airframe_flow_test.cpp
+  flow_body_source_fit_cache_test tests/flow_field/body_source_fit_cache_test.cpp
   flow_wing_pylon_flow_test tests/flow_field/wing_pylon_flow_test.cpp
   flow_wing_pylon_lattice_test tests/flow_field/wing_pylon_lattice_test.cpp
   flow_wing_pylon_assembly_test tests/flow_field/wing_pylon_assembly_test.cpp

@@ -5,9 +5,16 @@
 namespace storesep::sweep {
 
 std::shared_ptr<const flow::AirframeFlow> BuildAirframeFlow(const config::Configuration& configuration,
-                                                            std::shared_ptr<const flow::WingPylonSolution> shared_wing) {
+                                                            std::shared_ptr<const flow::WingPylonSolution> shared_wing,
+                                                            flow::BodySourceFitCache* fits) {
   return std::make_shared<const flow::AirframeFlow>(flow::AirframeFlow::Build(
-      configuration.airframe, assembly::AirframeFlowOptionsFor(configuration), std::move(shared_wing)));
+      configuration.airframe, assembly::AirframeFlowOptionsFor(configuration), std::move(shared_wing), fits));
+}
+
+FlowBuilder CachedFlowBuilder(std::shared_ptr<flow::BodySourceFitCache> fits) {
+  return [fits](const config::Configuration& configuration, std::shared_ptr<const flow::WingPylonSolution> shared_wing) {
+    return BuildAirframeFlow(configuration, std::move(shared_wing), fits.get());
+  };
 }
 
 WingSolutionCache::Entry& WingSolutionCache::EntryFor(const assembly::FlowKey& key) {

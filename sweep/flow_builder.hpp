@@ -17,6 +17,7 @@
 #include "engine/assembly/flow_key.hpp"
 #include "engine/config/configuration.hpp"
 #include "engine/flow/airframe_flow.hpp"
+#include "engine/flow/body_source_fit_cache.hpp"
 
 namespace storesep::sweep {
 
@@ -25,9 +26,16 @@ namespace storesep::sweep {
 using FlowBuilder = std::function<std::shared_ptr<const flow::AirframeFlow>(
     const config::Configuration&, std::shared_ptr<const flow::WingPylonSolution> shared_wing)>;
 
-/// flow::AirframeFlow::Build with assembly::AirframeFlowOptionsFor(configuration).
+/// flow::AirframeFlow::Build with assembly::AirframeFlowOptionsFor(configuration), taking the body
+/// source fits from `fits` when it is not null.
 std::shared_ptr<const flow::AirframeFlow> BuildAirframeFlow(const config::Configuration& configuration,
-                                                            std::shared_ptr<const flow::WingPylonSolution> shared_wing = nullptr);
+                                                            std::shared_ptr<const flow::WingPylonSolution> shared_wing = nullptr,
+                                                            flow::BodySourceFitCache* fits = nullptr);
+
+/// BuildAirframeFlow with one flow::BodySourceFitCache shared by every flow the returned builder
+/// (or a copy of it) builds, so a study fits each shape once per Mach number, not once per flow;
+/// the flows are bit for bit those of BuildAirframeFlow. The default of StudyOptions.
+FlowBuilder CachedFlowBuilder(std::shared_ptr<flow::BodySourceFitCache> fits = std::make_shared<flow::BodySourceFitCache>());
 
 /// One wing-pylon solution per key (FlowGroup::wing_solution_key: airframe and Mach number, compared
 /// by value), so the

@@ -26,7 +26,7 @@ namespace storesep::sweep {
 struct StudyOptions {
   int threads = 0;
   RunFunctionFactory make_run;
-  FlowBuilder build_flow = BuildAirframeFlow;
+  FlowBuilder build_flow = CachedFlowBuilder();  ///< one body-fit cache per StudyOptions
   ResultsFileInfo info;
   std::ostream* progress = nullptr;  ///< null: no progress lines
   bool progress_terminal = false;

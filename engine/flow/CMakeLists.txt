@@ -9,6 +9,7 @@ add_library(storesep_flow
   point_sources.cpp
   dividing_streamline.cpp
   body_source_fit.cpp
+  body_source_fit_cache.cpp
   beskin_upwash.cpp
   airframe_flow.cpp
   field_table.cpp

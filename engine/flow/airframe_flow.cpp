@@ -72,7 +72,7 @@ AirframeFlow AirframeFlow::Build(const geometry::AirframeDescription& airframe, 
 }
 
 AirframeFlow AirframeFlow::Build(const geometry::AirframeDescription& airframe, const AirframeFlowOptions& options,
-                                 std::shared_ptr<const WingPylonSolution> wing_pylon) {
+                                 std::shared_ptr<const WingPylonSolution> wing_pylon, BodySourceFitCache* fits) {
   if (wing_pylon && wing_pylon->Stretch().Mach() != options.mach) {
     throw std::invalid_argument("AirframeFlow: the wing-pylon solution was solved for another Mach number");
   }
@@ -80,17 +80,20 @@ AirframeFlow AirframeFlow::Build(const geometry::AirframeDescription& airframe, 
   AirframeFlow flow(options);
   const MachStretch& stretch = flow.stretch_;
 
-  // Source fits depend on shape and Mach only (report 6.2): one per distinct shape.
-  std::map<std::string, std::pair<std::shared_ptr<const geometry::BodyProfile>, BodySourceFit>> fitted;
+  // Source fits depend on shape and Mach only (report 6.2): one per distinct shape, from the
+  // study's cache when there is one.
+  std::map<std::string, std::pair<std::shared_ptr<const geometry::BodyProfile>, std::shared_ptr<const BodySourceFit>>> fitted;
   const auto fit_of = [&](const std::string& shape_name) -> const auto& {
     auto it = fitted.find(shape_name);
     if (it != fitted.end()) return it->second;
     const auto shape = airframe.shapes.find(shape_name);
     if (shape == airframe.shapes.end()) throw std::invalid_argument("AirframeFlow: no shape named \"" + shape_name + "\"");
     auto profile = std::make_shared<const geometry::BodyProfile>(shape->second.profile);
-    BodySourceFit fit = [&] {
+    std::shared_ptr<const BodySourceFit> fit = [&] {
       try {
-        return FitBodySources(*profile, options.mach, FitParamsFor(shape->second, options.source_fit));
+        const SourceFitParams params = FitParamsFor(shape->second, options.source_fit);
+        if (fits) return fits->Fit(*profile, options.mach, params);
+        return std::make_shared<const BodySourceFit>(FitBodySources(*profile, options.mach, params));
       } catch (const InputError& error) {
         if (!error.pointer().empty()) throw;
         throw InputError("/shapes/" + JsonPointerToken(shape_name), error.what());
@@ -103,8 +106,8 @@ AirframeFlow AirframeFlow::Build(const geometry::AirframeDescription& airframe, 
   const auto place = [&](const std::string& label, const std::string& shape_name, const geometry::BodyPlacement& at,
                          std::vector<PointSourceSet>& into) {
     const auto& [profile, fit] = fit_of(shape_name);
-    into.push_back(fit.Placed(stretch.ToIncompressible(at.p_A_nose_A), stretch.StretchDirection(at.AftAxis_A())));
-    flow.fits_.push_back({label, shape_name, fit.Report()});
+    into.push_back(fit->Placed(stretch.ToIncompressible(at.p_A_nose_A), stretch.StretchDirection(at.AftAxis_A())));
+    flow.fits_.push_back({label, shape_name, fit->Report()});
   };
 
   if (airframe.fuselage) {
@@ -119,7 +122,7 @@ AirframeFlow AirframeFlow::Build(const geometry::AirframeDescription& airframe, 
     if (type == airframe.store_types.end()) throw std::invalid_argument("AirframeFlow: no store type \"" + store.type + "\"");
     if (store.name == options.released_store) {
       const auto& [profile, fit] = fit_of(type->second.shape);
-      released.push_back(fit.Placed(stretch.ToIncompressible(store.placement.p_A_nose_A),
+      released.push_back(fit->Placed(stretch.ToIncompressible(store.placement.p_A_nose_A),
                                     stretch.StretchDirection(store.placement.AftAxis_A())));
       continue;
     }

@@ -22,6 +22,7 @@
 
 #include "engine/common/vector_types.hpp"
 #include "engine/flow/body_source_fit.hpp"
+#include "engine/flow/body_source_fit_cache.hpp"
 #include "engine/flow/field_table.hpp"
 #include "engine/flow/field_table_region.hpp"
 #include "engine/flow/point_sources.hpp"
@@ -120,8 +121,10 @@ class AirframeFlow {
   /// The same, reusing a wing-pylon solution solved for this airframe at options.mach (one per
   /// Mach number serves every alpha and every released store). Null: solve it here.
   /// Throws std::invalid_argument if its Mach number differs from options.mach.
+  /// `fits` (optional, shared by the flows of a study) supplies the body source fits, which depend
+  /// on shape and Mach only; the flow is bit for bit the one built without it.
   static AirframeFlow Build(const geometry::AirframeDescription& airframe, const AirframeFlowOptions& options,
-                            std::shared_ptr<const WingPylonSolution> wing_pylon);
+                            std::shared_ptr<const WingPylonSolution> wing_pylon, BodySourceFitCache* fits = nullptr);
   /// This flow with a table laid out by FieldTableLayoutFor(airframe, options().released_store,
   /// table) attached (Options().field_evaluation becomes kTabulated). `airframe` is the one the
   /// flow was built from. Build does this itself when options.field_evaluation is kTabulated.

@@ -37,3 +37,8 @@ storesep_add_test(NAME flow_wing_pylon_asymmetric_test
   SOURCES wing_pylon_asymmetric_test.cpp
   LIBS storesep::flow
   LABELS verification)
+# Body source fits shared per (shape, Mach) across a study's flows: bit for bit fresh fits.
+storesep_add_test(NAME flow_body_source_fit_cache_test
+  SOURCES body_source_fit_cache_test.cpp
+  LIBS storesep::flow storesep::config
+  LABELS unit)
