@@ -103,16 +103,19 @@ BENCHMARK(BM_FinnedMonteCarlo)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->U
 
 // A run's configuration from the base document and its realized inputs (patch and strict parse),
 // which the planner does once per run to check it and the executor once more to run it: compare
-// with the trajectory's cost per run (BM_FinnedMonteCarlo).
+// with the trajectory's cost per run (BM_FinnedMonteCarlo). Argument: 0 without a carriage-check
+// memo, 1 with one (as the planner and, since issue 17, the executor materialize runs).
 void BM_MaterializeRun(benchmark::State& state) {
   static const StudyPlan plan = BenchPlan(48);
+  config::CarriageCheckMemo memo;
+  config::CarriageCheckMemo* with = state.range(0) == 1 ? &memo : nullptr;
   std::size_t run = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(MaterializeRun(plan, plan.runs[run]));
+    benchmark::DoNotOptimize(MaterializeRun(plan, plan.runs[run], with));
     run = (run + 1) % plan.runs.size();
   }
 }
-BENCHMARK(BM_MaterializeRun)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MaterializeRun)->ArgName("memo")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // PlanStudy per run (expand, draw, patch, strict parse and checks, flow key, grouping) on a
 // sweep of 4 Mach numbers x `samples` Monte Carlo samples on `threads` threads of the finned store on its pylon, with a
@@ -162,9 +165,8 @@ BENCHMARK(BM_AirframeFlowBuild)->Unit(benchmark::kMillisecond);
 void BM_AirframeFlowBuildSharedWing(benchmark::State& state) {
   const auto loaded = config::LoadConfiguration(kSource / "configs/single_sc_finned.json");
   const auto first = BuildAirframeFlow(*loaded.configuration);
-  flow::BodySourceFitCache fits;
-  flow::BodySourceFitCache* cache = state.range(0) == 1 ? &fits : nullptr;
-  for (auto _ : state) benchmark::DoNotOptimize(BuildAirframeFlow(*loaded.configuration, first->WingPylon().Solution(), cache));
+  const FlowBuilder build = state.range(0) == 1 ? CachedFlowBuilder() : FlowBuilder(BuildAirframeFlow);
+  for (auto _ : state) benchmark::DoNotOptimize(build(*loaded.configuration, first->WingPylon().Solution()));
 }
 BENCHMARK(BM_AirframeFlowBuildSharedWing)->ArgName("cached_fits")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 

@@ -119,11 +119,11 @@ struct GroupFlow {
 };
 
 GroupFlow BuildGroupFlow(const StudyPlan& plan, const FlowGroup& group, std::uint64_t representative_run_id,
-                         const FlowBuilder& build_flow, WingSolutionCache& wing_solutions) {
+                         const FlowBuilder& build_flow, WingSolutionCache& wing_solutions, config::CarriageCheckMemo& memo) {
   // Any valid run of the group describes the same airframe, Mach, alpha and store.
   GroupFlow out;
   out.representative_run_id = representative_run_id;
-  out.representative = MaterializeRun(plan, plan.runs[representative_run_id]);
+  out.representative = MaterializeRun(plan, plan.runs[representative_run_id], &memo);
   const MaterializedRun& representative = out.representative;
   try {
     if (!representative.configuration) throw std::invalid_argument(representative.error);
@@ -172,7 +172,8 @@ class StudyExecution {
       if (!IsDone(id)) pending_ids.push_back(id);
     }
     if (pending_ids.empty() || stop_.Stopped()) return;
-    const GroupFlow group_flow = BuildGroupFlow(plan_, group, pending_ids.front(), build_flow_, wing_solutions_);
+    const GroupFlow group_flow =
+        BuildGroupFlow(plan_, group, pending_ids.front(), build_flow_, wing_solutions_, check_memos_.local());
     ++flows_built_;
     FlowOutcome flow_outcome;
     flow_outcome.flow_index = static_cast<std::int64_t>(flow_index);
@@ -192,7 +193,9 @@ class StudyExecution {
         return;
       }
       std::optional<MaterializedRun> own;
-      if (id != group_flow.representative_run_id) own = MaterializeRun(plan_, plan_.runs[id]);
+      // The thread's memo spares the carriage checks of the group's geometry (about half of a run's
+      // materialization, bench/sweep_bench.cpp BM_MaterializeRun); the configuration is the same.
+      if (id != group_flow.representative_run_id) own = MaterializeRun(plan_, plan_.runs[id], &check_memos_.local());
       const MaterializedRun& materialized = own ? *own : group_flow.representative;
       if (!materialized.configuration) {
         Emit(id, FailedResult(TrajectoryStatus::kInvalidInput, materialized.error));
@@ -234,6 +237,7 @@ class StudyExecution {
   OutcomeQueue& queue_;
   StopSignal& stop_;
   tbb::enumerable_thread_specific<RunFunction> run_functions_;
+  tbb::enumerable_thread_specific<config::CarriageCheckMemo> check_memos_;  // MaterializeRun spawns no TBB work
   WingSolutionCache wing_solutions_;
   std::atomic<std::size_t> started_{0};
   std::atomic<std::size_t> flows_built_{0};

@@ -5,15 +5,15 @@
 namespace storesep::sweep {
 
 std::shared_ptr<const flow::AirframeFlow> BuildAirframeFlow(const config::Configuration& configuration,
-                                                            std::shared_ptr<const flow::WingPylonSolution> shared_wing,
-                                                            flow::BodySourceFitCache* fits) {
+                                                            std::shared_ptr<const flow::WingPylonSolution> shared_wing) {
   return std::make_shared<const flow::AirframeFlow>(flow::AirframeFlow::Build(
-      configuration.airframe, assembly::AirframeFlowOptionsFor(configuration), std::move(shared_wing), fits));
+      configuration.airframe, assembly::AirframeFlowOptionsFor(configuration), std::move(shared_wing)));
 }
 
 FlowBuilder CachedFlowBuilder(std::shared_ptr<flow::BodySourceFitCache> fits) {
   return [fits](const config::Configuration& configuration, std::shared_ptr<const flow::WingPylonSolution> shared_wing) {
-    return BuildAirframeFlow(configuration, std::move(shared_wing), fits.get());
+    return std::make_shared<const flow::AirframeFlow>(flow::AirframeFlow::Build(
+        configuration.airframe, assembly::AirframeFlowOptionsFor(configuration), std::move(shared_wing), fits.get()));
   };
 }
 

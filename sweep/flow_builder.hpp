@@ -26,11 +26,9 @@ namespace storesep::sweep {
 using FlowBuilder = std::function<std::shared_ptr<const flow::AirframeFlow>(
     const config::Configuration&, std::shared_ptr<const flow::WingPylonSolution> shared_wing)>;
 
-/// flow::AirframeFlow::Build with assembly::AirframeFlowOptionsFor(configuration), taking the body
-/// source fits from `fits` when it is not null.
+/// flow::AirframeFlow::Build with assembly::AirframeFlowOptionsFor(configuration).
 std::shared_ptr<const flow::AirframeFlow> BuildAirframeFlow(const config::Configuration& configuration,
-                                                            std::shared_ptr<const flow::WingPylonSolution> shared_wing = nullptr,
-                                                            flow::BodySourceFitCache* fits = nullptr);
+                                                            std::shared_ptr<const flow::WingPylonSolution> shared_wing = nullptr);
 
 /// BuildAirframeFlow with one flow::BodySourceFitCache shared by every flow the returned builder
 /// (or a copy of it) builds, so a study fits each shape once per Mach number, not once per flow;

@@ -104,6 +104,28 @@ TEST(Executor, BuildsEachAirframeFlowOnceAndGivesTheSameFileOnOneAndTwoThreads) 
   EXPECT_EQ(std::count(status.begin(), status.end(), "reached_end_time"), 200);
 }
 
+// The default builder of a study (CachedFlowBuilder) fits each body shape once per Mach number:
+// single_sc_finned.json has two shapes (fuselage, store), so the 4 flows of 2 Mach numbers x 2
+// alphas need 4 fits, not 8 (tests/flow_field/body_source_fit_cache_test.cpp: the flows are bit for
+// bit those built without the cache).
+TEST(Executor, DefaultBuilderFitsEachBodyShapeOncePerMachNumber) {
+  const auto folder = ScratchFolder("executor_fits");
+  json document = StudyDocument();
+  document["monte_carlo"]["samples"] = 2;
+  const StudyPlan plan = PlanStudy(SpecOrDie(folder, document));
+  ASSERT_EQ(plan.flows.size(), 4u);
+  auto fits = std::make_shared<flow::BodySourceFitCache>();
+  const StudyOutcome outcome = RunStudy(plan, folder / "one.h5", Options(1, CachedFlowBuilder(fits)));
+  EXPECT_EQ(outcome.flows_built, 4u);
+  EXPECT_EQ(fits->Computed(), 4u);
+  EXPECT_EQ(fits->Hits(), 4u);
+  auto shared = std::make_shared<flow::BodySourceFitCache>();
+  RunStudy(plan, folder / "two.h5", Options(2, CachedFlowBuilder(shared)));
+  EXPECT_EQ(shared->Size(), 4u);  // two threads may race to one fit; one is kept
+  EXPECT_EQ(shared->Computed() + shared->Hits(), 8u);
+  EXPECT_EQ(ReadAllDatasets(folder / "one.h5"), ReadAllDatasets(folder / "two.h5"));
+}
+
 // The thread count is the study's own: its runs see an arena of that concurrency, and the
 // process-wide TBB limit (what tbb::global_control would have changed) stays as it was.
 TEST(Executor, RunsInItsOwnArenaAndLeavesTheProcessWideLimitAlone) {
