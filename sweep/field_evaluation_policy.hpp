@@ -11,16 +11,27 @@
 
 namespace storesep::sweep {
 
-/// Runs a flow must serve for "auto" to tabulate it. Measured on the bundled configurations
-/// (tests/trajectory/tabulated_field_test.cpp, 2-core machine under load, 1-s trajectories):
-/// the table of configs/single_sc_finned.json costs about 2.7 s to build (284k nodes and 235k
-/// cell centres evaluated directly); its trajectory takes 0.22 s direct and 0.037 s tabulated, a
-/// saving of 0.18 s per run, so the table pays for itself after about 15 runs; cheaper
-/// trajectories (single_sc_unfinned: 0.089 s direct, 0.026 s tabulated) need about 45. The build
-/// cost and the saving both scale with the cost of one direct point evaluation, so the ratio is
-/// about (table nodes + cells) / (points evaluated per trajectory). 32 runs returns at least twice
-/// the table's cost on the finned reference; continuous designs such as a Latin hypercube (one run
-/// per flow) and the smoke study (8 runs per flow) stay direct.
+/// Runs a flow must serve for "auto" to tabulate it. A table pays for itself after
+///   N* = T_table / (t_direct - t_tabulated)
+/// runs (T_table: the table's build; t_direct, t_tabulated: one run's trajectory with each field,
+/// clearance tracking included, flow and table builds excluded), and "auto" asks for about twice
+/// that on the finned reference: kAutoTabulateMinRuns ~ 2 N*(single_sc_finned).
+///
+/// Re-measured for issue 17 after the direct kernels got faster (2-core machine, loaded by four
+/// other builds; CPU times of build/bench/field_table_bench, three runs back to back): the table of
+/// configs/single_sc_finned.json builds in 0.59-0.62 s (284k nodes), its 1-s trajectory takes
+/// 46.5-49.8 ms direct and 10.5-11.1 ms tabulated, so N* = 0.60 / 0.037 = 16 and 2 N* = 33. The
+/// other bundled configurations (minimum wall times of `storesep run CONFIG --json
+/// --field-evaluation direct|tabulated`, timing_s, three runs each, same load) break even later
+/// because their trajectories are cheaper: single_sc_unfinned 1.20 s / (70 - 9) ms = 20,
+/// mer_fuselage 1.03 s / (55 - 17) ms = 27, ter_sc 1.29 s / (49 - 11) ms = 34 (wall times under
+/// load; the finned reference measured so gives 1.52 s / (150 - 10) ms = 11, so these N* are
+/// uncertain by about 1.5x). Before the faster kernels the figures were 2.7 s / 0.18 s = 15
+/// (finned): the build and the direct run both scale with one direct point evaluation, so N* barely
+/// moved and 32 stays. A faster tabulated evaluation lowers t_tabulated and N* only a little
+/// (t_tabulated -> 0 gives N* = 13 on the finned reference); a cheaper table build lowers N* in
+/// proportion: recompute 2 N* with the formula above. Continuous designs such as a Latin
+/// hypercube (one run per flow) and the smoke study (8 runs per flow) stay direct.
 inline constexpr std::size_t kAutoTabulateMinRuns = 32;
 
 /// Replaces "auto" by "tabulated" when the flow serves at least kAutoTabulateMinRuns runs (all
