@@ -10,6 +10,13 @@ std::shared_ptr<const flow::AirframeFlow> BuildAirframeFlow(const config::Config
       configuration.airframe, assembly::AirframeFlowOptionsFor(configuration), std::move(shared_wing)));
 }
 
+FlowBuilder CachedFlowBuilder(std::shared_ptr<flow::BodySourceFitCache> fits) {
+  return [fits](const config::Configuration& configuration, std::shared_ptr<const flow::WingPylonSolution> shared_wing) {
+    return std::make_shared<const flow::AirframeFlow>(flow::AirframeFlow::Build(
+        configuration.airframe, assembly::AirframeFlowOptionsFor(configuration), std::move(shared_wing), fits.get()));
+  };
+}
+
 WingSolutionCache::Entry& WingSolutionCache::EntryFor(const assembly::FlowKey& key) {
   const std::lock_guard lock(mutex_);
   auto& entry = entries_[key];

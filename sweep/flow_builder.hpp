@@ -17,6 +17,7 @@
 #include "engine/assembly/flow_key.hpp"
 #include "engine/config/configuration.hpp"
 #include "engine/flow/airframe_flow.hpp"
+#include "engine/flow/body_source_fit_cache.hpp"
 
 namespace storesep::sweep {
 
@@ -28,6 +29,11 @@ using FlowBuilder = std::function<std::shared_ptr<const flow::AirframeFlow>(
 /// flow::AirframeFlow::Build with assembly::AirframeFlowOptionsFor(configuration).
 std::shared_ptr<const flow::AirframeFlow> BuildAirframeFlow(const config::Configuration& configuration,
                                                             std::shared_ptr<const flow::WingPylonSolution> shared_wing = nullptr);
+
+/// BuildAirframeFlow with one flow::BodySourceFitCache shared by every flow the returned builder
+/// (or a copy of it) builds, so a study fits each shape once per Mach number, not once per flow;
+/// the flows are bit for bit those of BuildAirframeFlow. The default of StudyOptions.
+FlowBuilder CachedFlowBuilder(std::shared_ptr<flow::BodySourceFitCache> fits = std::make_shared<flow::BodySourceFitCache>());
 
 /// One wing-pylon solution per key (FlowGroup::wing_solution_key: airframe and Mach number, compared
 /// by value), so the
