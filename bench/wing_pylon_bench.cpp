@@ -98,8 +98,8 @@ BENCHMARK(BM_ThicknessFieldFarField)->ArgNames({"points", "drop_cm"})->Args({64,
 
 // The lattice of the AVL comparison in issue 17: 3,072 vortices, the reference wing at 12 x 255
 // elements and its pylon at 4 x 3. range(2): pylon rows (the pylon keeps 4 chordwise);
-// range(3): 1 to solve the antisymmetric part too (sideslip, roll and yaw), 0 for the symmetric
-// part only; range(4): thickness-strip columns (1, the default, or 0: one per lattice column).
+// range(3): 1 to assemble and solve the antisymmetric part too (sideslip, roll and yaw), 0 for
+// the symmetric part only (what a flow without sideslip, roll or yaw rate builds); range(4): thickness-strip columns (1, the default, or 0: one per lattice column).
 struct LatticeCase {
   storesep::geometry::WingDescription wing;
   std::vector<storesep::geometry::PylonDescription> pylons;
@@ -121,7 +121,8 @@ void BM_BuildAndSolve(benchmark::State& state) {
   const bool with_antisymmetric = state.range(3) != 0;
   int n = 0;
   for (auto _ : state) {
-    auto problem = flow::AssembleWingPylonProblem(c.wing, c.pylons, nullptr, {}, 0.4, c.options);
+    // As AirframeFlow::Build: the antisymmetric matrix is not even assembled for a symmetric flow.
+    auto problem = flow::AssembleWingPylonProblem(c.wing, c.pylons, nullptr, {}, 0.4, c.options, with_antisymmetric);
     n = problem.lattice.size();
     benchmark::DoNotOptimize(flow::WingPylonSolution::Solve(std::move(problem), with_antisymmetric).Circulation(0.1).data());
   }

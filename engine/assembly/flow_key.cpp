@@ -29,7 +29,11 @@ FlowKey FlowKeyOf(const config::Configuration& config) {
 FlowKey WingSolutionKeyOf(const FlowKey& flow_key) {
   FlowKey key = flow_key;
   key.options.alpha_rad = 0.0;
-  // The solution superposes sideslip and rotation as it does alpha (wing_pylon_solution.hpp).
+  // The solution superposes sideslip and rotation as it does alpha (wing_pylon_solution.hpp), but
+  // only one solved with its antisymmetric part can serve them. A study mixing symmetric and
+  // asymmetric flows at one Mach number factors the symmetric matrix twice; one without sideslip,
+  // roll or yaw (the usual case) assembles and factors one matrix instead of two.
+  key.antisymmetric_lattice = flow::NeedsAntisymmetricLattice(flow_key.options);
   key.options.sideslip_rad = 0.0;
   key.options.w_aircraft_A_radps = Vec3::Zero();
   key.options.p_rotation_center_A_m = Vec3::Zero();

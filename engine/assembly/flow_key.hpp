@@ -21,6 +21,10 @@ struct FlowKey {
   /// empennage data enter the loads on the released store, not the flow around the airframe).
   geometry::AirframeDescription airframe;
   flow::AirframeFlowOptions options;
+  /// Set in a wing-solution key only (WingSolutionKeyOf): whether the solution has the lattice's
+  /// antisymmetric part (flow::NeedsAntisymmetricLattice of the flow). A flow key leaves it false:
+  /// its options hold the onset itself.
+  bool antisymmetric_lattice = false;
   bool operator==(const FlowKey&) const = default;
 };
 
@@ -29,7 +33,8 @@ FlowKey FlowKeyOf(const config::Configuration& config);
 
 /// The key of the wing-pylon solution behind a flow: the same airframe and Mach number, not the
 /// angle of attack (the solution superposes it) nor the released store (every carried store
-/// enters the lattice's boundary condition).
+/// enters the lattice's boundary condition); sideslip and rotation only as whether the flow needs
+/// the antisymmetric part (antisymmetric_lattice), which symmetric flows do not pay for.
 FlowKey WingSolutionKeyOf(const FlowKey& flow_key);
 
 /// A 64-bit digest of the key's main members, for hash tables and as the key's printed name. Equal

@@ -67,6 +67,10 @@ LatticeOnset LatticeOnsetOf(const AirframeFlowOptions& options) {
   return onset;
 }
 
+bool NeedsAntisymmetricLattice(const AirframeFlowOptions& options) {
+  return options.sideslip_rad != 0.0 || options.w_aircraft_A_radps.x() != 0.0 || options.w_aircraft_A_radps.z() != 0.0;
+}
+
 AirframeFlow AirframeFlow::Build(const geometry::AirframeDescription& airframe, const AirframeFlowOptions& options) {
   return Build(airframe, options, nullptr);
 }
@@ -133,8 +137,13 @@ AirframeFlow AirframeFlow::Build(const geometry::AirframeDescription& airframe, 
       for (const auto* set : {&flow.fuselage_, &flow.racks_, &flow.stores_, &released}) {
         for (const PointSourceSet& body : *set) bodies.push_back(&body);
       }
+      // The antisymmetric part (a second matrix as large as the first, assembled and factored)
+      // only when this flow's onset has sideslip, roll or yaw rate.
+      const bool antisymmetric = NeedsAntisymmetricLattice(options);
       wing_pylon = std::make_shared<const WingPylonSolution>(WingPylonSolution::Solve(
-          AssembleWingPylonProblem(*airframe.wing, airframe.pylons, fuselage, bodies, options.mach, options.wing_pylon)));
+          AssembleWingPylonProblem(*airframe.wing, airframe.pylons, fuselage, bodies, options.mach, options.wing_pylon,
+                                   antisymmetric),
+          antisymmetric));
     }
     flow.wing_pylon_ = WingPylonField(std::move(wing_pylon), onset, options.thickness_field);
   } else {

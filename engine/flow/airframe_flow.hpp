@@ -91,6 +91,11 @@ struct AirframeFlowOptions {
 /// std::invalid_argument when a rotation is given without a positive speed.
 LatticeOnset LatticeOnsetOf(const AirframeFlowOptions& options);
 
+/// Whether the flow's wing-pylon loading has an antisymmetric part (sideslip, roll or yaw rate:
+/// !LatticeOnsetOf(options).IsSymmetric() without its speed check). Build solves the lattice's
+/// antisymmetric part only then; a solution without it serves symmetric onsets only.
+bool NeedsAntisymmetricLattice(const AirframeFlowOptions& options);
+
 /// One fitted body and how well its sources reproduce it.
 struct BodyFitSummary {
   std::string body;   ///< e.g. "fuselage", "rack TER1", "store S2"
@@ -118,8 +123,10 @@ class AirframeFlow {
   /// wing_pylon_solution.hpp) unless the wing is ignored (options.store_under_fuselage).
   static AirframeFlow Build(const geometry::AirframeDescription& airframe, const AirframeFlowOptions& options);
   /// The same, reusing a wing-pylon solution solved for this airframe at options.mach (one per
-  /// Mach number serves every alpha and every released store). Null: solve it here.
-  /// Throws std::invalid_argument if its Mach number differs from options.mach.
+  /// Mach number serves every alpha and every released store). Null: solve it here (with the
+  /// antisymmetric part only if NeedsAntisymmetricLattice(options)).
+  /// Throws std::invalid_argument if its Mach number differs from options.mach, or if the options'
+  /// onset is asymmetric and the solution has no antisymmetric part.
   static AirframeFlow Build(const geometry::AirframeDescription& airframe, const AirframeFlowOptions& options,
                             std::shared_ptr<const WingPylonSolution> wing_pylon);
   /// This flow with a table laid out by FieldTableLayoutFor(airframe, options().released_store,

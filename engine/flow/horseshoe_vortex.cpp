@@ -278,4 +278,45 @@ Eigen::MatrixXd CalcNormalWashMatrix(const HorseshoeSet& horseshoes, const Vec3B
   return matrix;
 }
 
+void CalcMirroredNormalWashMatrices(const HorseshoeSet& horseshoes, const Vec3Batch& p_control_I,
+                                    const Vec3Batch& n_control_I, Eigen::MatrixXd& symmetric,
+                                    Eigen::MatrixXd* antisymmetric) {
+  RequireEqualSizes("CalcMirroredNormalWashMatrices", "n_control_I", n_control_I.size(), "p_control_I",
+                    p_control_I.size());
+  const Eigen::Index rows = p_control_I.size(), columns = horseshoes.size();
+  symmetric.resize(rows, columns);
+  if (antisymmetric) antisymmetric->resize(rows, columns);
+  for (Eigen::Index begin = 0; begin < rows; begin += kPacketSize) {
+    const PointPacket p = LoadPointPacket(p_control_I, begin);
+    const PointPacket n = LoadPointPacket(n_control_I, begin);
+    const Packet my = -p.y;
+    // Column-major: a full packet of control points is kPacketSize contiguous rows of column j.
+    const bool full = p.count == kPacketSize;
+    for (Eigen::Index j = 0; j < columns; ++j) {
+      const LegGeometry g = GeometryOf(horseshoes, j);
+      Packet vx, vy, vz, ix, iy, iz;
+      HorseshoeF<Packet>(g, p.x, p.y, p.z, vx, vy, vz);
+      HorseshoeF<Packet>(g, p.x, my, p.z, ix, iy, iz);
+      // The image's normal wash: the mirrored normal (n_eta -> -n_eta) on the velocity at the mirrored point.
+      const Packet self = kInv4Pi * (n.x * vx + n.y * vy + n.z * vz);
+      const Packet image = kInv4Pi * (n.x * ix - n.y * iy + n.z * iz);
+      const Packet sum = self + image;
+      double* s_column = symmetric.col(j).data() + begin;
+      if (full) {
+        Packet::Map(s_column) = sum;
+      } else {
+        for (Eigen::Index k = 0; k < p.count; ++k) s_column[k] = sum(k);
+      }
+      if (!antisymmetric) continue;
+      const Packet difference = self - image;
+      double* a_column = antisymmetric->col(j).data() + begin;
+      if (full) {
+        Packet::Map(a_column) = difference;
+      } else {
+        for (Eigen::Index k = 0; k < p.count; ++k) a_column[k] = difference(k);
+      }
+    }
+  }
+}
+
 }  // namespace storesep::flow

@@ -110,4 +110,15 @@ void AddHorseshoeVelocity(const HorseshoeSet& horseshoes, const Eigen::Ref<const
 Eigen::MatrixXd CalcNormalWashMatrix(const HorseshoeSet& horseshoes, const Vec3Batch& p_control_I,
                                      const Vec3Batch& n_control_I, Symmetry symmetry);
 
+/// The symmetric and antisymmetric lattice matrices of CalcNormalWashMatrix in one pass over the
+/// pairs: symmetric(i, j) = s(i, j) + m(i, j) and, when antisymmetric is not null,
+/// antisymmetric(i, j) = s(i, j) - m(i, j), with s the normal wash of horseshoe j alone at control
+/// point i and m that of its right-panel image. Each horseshoe is evaluated once at p_i and once at
+/// the mirrored point (p_i with -eta), where the image's velocity is the mirror of the horseshoe's
+/// own (ChunkVelocity in the .cpp), so the antisymmetric matrix costs no extra kernel evaluation.
+/// The outputs are resized to (control points) x (horseshoes); sizes as CalcNormalWashMatrix.
+void CalcMirroredNormalWashMatrices(const HorseshoeSet& horseshoes, const Vec3Batch& p_control_I,
+                                    const Vec3Batch& n_control_I, Eigen::MatrixXd& symmetric,
+                                    Eigen::MatrixXd* antisymmetric);
+
 }  // namespace storesep::flow

@@ -14,7 +14,7 @@ WingPylonProblem AssembleWingPylonProblem(const geometry::WingDescription& wing,
                                           const std::vector<geometry::PylonDescription>& pylons,
                                           const geometry::BodyProfile* fuselage,
                                           std::span<const PointSourceSet* const> body_sources, double mach,
-                                          const WingPylonOptions& options) {
+                                          const WingPylonOptions& options, bool with_antisymmetric) {
   WingPylonProblem problem;
   problem.stretch = MachStretch(mach);
   problem.lattice = LayOutWingPylonLattice(wing, pylons, problem.stretch, options.core_fraction);
@@ -28,22 +28,12 @@ WingPylonProblem AssembleWingPylonProblem(const geometry::WingDescription& wing,
 
   // The image horseshoe's velocity at a control point p is the mirror (eta -> -eta) of the
   // horseshoe's own velocity at the mirrored point p~, so its normal wash there is n~ . v(p~) with
-  // the mirrored normal n~: the image matrix is the self matrix of the mirrored control points.
-  // Each part is evaluated once (half the horseshoe evaluations of assembling self + image and
-  // self - image separately) and the two matrices are formed in place from them.
+  // the mirrored normal n~. Each pair is evaluated once at p and once at p~ and both matrices are
+  // written from those two evaluations (CalcMirroredNormalWashMatrices); without the antisymmetric
+  // part its matrix is neither evaluated nor allocated.
   const HorseshoeSet horseshoes(lattice.horseshoes);
-  Vec3Batch mirrored_points_I = lattice.control_points_I, mirrored_normals_I = lattice.normals_I;
-  mirrored_points_I.y = -mirrored_points_I.y;
-  mirrored_normals_I.y = -mirrored_normals_I.y;
-  problem.influence = CalcNormalWashMatrix(horseshoes, lattice.control_points_I, lattice.normals_I, Symmetry::kNone);
-  problem.influence_antisymmetric = CalcNormalWashMatrix(horseshoes, mirrored_points_I, mirrored_normals_I, Symmetry::kNone);
-  double* self_then_symmetric = problem.influence.data();
-  double* image_then_antisymmetric = problem.influence_antisymmetric.data();
-  for (Eigen::Index k = 0; k < problem.influence.size(); ++k) {
-    const double self = self_then_symmetric[k], image = image_then_antisymmetric[k];
-    self_then_symmetric[k] = self + image;
-    image_then_antisymmetric[k] = self - image;
-  }
+  CalcMirroredNormalWashMatrices(horseshoes, lattice.control_points_I, lattice.normals_I, problem.influence,
+                                 with_antisymmetric ? &problem.influence_antisymmetric : nullptr);
   problem.rhs = AssembleBoundaryConditions(lattice, problem.stretch, problem.external_velocity_I);
   return problem;
 }

@@ -60,7 +60,8 @@ struct WingPylonProblem {
   /// (AddThicknessVelocityEnteringBoundaryConditions).
   Vec3Batch external_velocity_I;
   Eigen::MatrixXd influence;      ///< A(v, n) of report eq 6-7 (1/m), CalcNormalWashMatrix with images
-  /// The antisymmetric part's matrix: self minus image (kWithAntisymmetricRightPanelImage).
+  /// The antisymmetric part's matrix: self minus image (kWithAntisymmetricRightPanelImage); empty
+  /// when assembled without the antisymmetric part.
   Eigen::MatrixXd influence_antisymmetric;
   BoundaryConditionRhs rhs;
 };
@@ -89,11 +90,14 @@ struct LatticeCirculation {
 /// body_sources: point-source sets in I of the bodies whose velocities enter the boundary
 /// condition (the caller passes fuselage, racks and all carried stores; see the header comment).
 /// fuselage: profile for fuselage-mounted pylon roots (may be null).
+/// with_antisymmetric = false leaves influence_antisymmetric empty (a flow without sideslip, roll
+/// or yaw rate needs only the symmetric part: AirframeFlow::Build); the right-hand sides are all
+/// assembled either way (they cost O(n)).
 WingPylonProblem AssembleWingPylonProblem(const geometry::WingDescription& wing,
                                           const std::vector<geometry::PylonDescription>& pylons,
                                           const geometry::BodyProfile* fuselage,
                                           std::span<const PointSourceSet* const> body_sources, double mach,
-                                          const WingPylonOptions& options = {});
+                                          const WingPylonOptions& options = {}, bool with_antisymmetric = true);
 
 /// The solved wing-pylon lattice at one Mach number.
 class WingPylonSolution {
@@ -102,7 +106,8 @@ class WingPylonSolution {
   /// dense partial-pivot LU) and solves for the per-unit right-hand sides. The matrices are not kept.
   /// Throws InputError if the symmetric matrix is singular; a singular antisymmetric matrix
   /// (a pylon on its own image) only makes asymmetric onsets unavailable (Circulation throws).
-  /// with_antisymmetric = false skips the antisymmetric factorisation (timing comparisons).
+  /// with_antisymmetric = false skips the antisymmetric factorisation, as does a problem assembled
+  /// without its matrix: HasAntisymmetric() is then false.
   static WingPylonSolution Solve(WingPylonProblem problem, bool with_antisymmetric = true);
 
   const MachStretch& Stretch() const { return stretch_; }

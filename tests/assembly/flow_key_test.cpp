@@ -58,7 +58,7 @@ TEST(FlowKey, TheReleasedStoreSelectsTheFlowButNotTheWingSolution) {
   EXPECT_EQ(WingSolutionKeyOf(FlowKeyOf(other_store)), WingSolutionKeyOf(FlowKeyOf(base)));
 }
 
-TEST(FlowKey, SideslipAndRotationSelectTheFlowButNotTheWingSolution) {
+TEST(FlowKey, SideslipAndRotationSelectTheFlowAndOnlyWhetherTheWingSolutionIsAntisymmetric) {
   const config::Configuration base = Bundled("ter_sc.json");
   const FlowKey key = FlowKeyOf(base);
   config::Configuration yawed = base;
@@ -66,14 +66,28 @@ TEST(FlowKey, SideslipAndRotationSelectTheFlowButNotTheWingSolution) {
   EXPECT_EQ(AirframeFlowOptionsFor(yawed).sideslip_rad, 0.02);
   EXPECT_FALSE(FlowKeyOf(yawed) == key);
   EXPECT_NE(DigestOf(FlowKeyOf(yawed)), DigestOf(key));
-  EXPECT_EQ(WingSolutionKeyOf(FlowKeyOf(yawed)), WingSolutionKeyOf(key));
+  // A symmetric flow's solution has no antisymmetric part, so it cannot serve a yawed flow; any
+  // two yawed flows share one.
+  EXPECT_FALSE(key.antisymmetric_lattice);
+  EXPECT_FALSE(WingSolutionKeyOf(key).antisymmetric_lattice);
+  EXPECT_TRUE(WingSolutionKeyOf(FlowKeyOf(yawed)).antisymmetric_lattice);
+  EXPECT_FALSE(WingSolutionKeyOf(FlowKeyOf(yawed)) == WingSolutionKeyOf(key));
+  config::Configuration yawed_more = yawed;
+  yawed_more.flight.sideslip_rad = -0.05;
+  EXPECT_EQ(WingSolutionKeyOf(FlowKeyOf(yawed_more)), WingSolutionKeyOf(FlowKeyOf(yawed)));
 
   FlowKey rotating = key;
   SetAircraftRotation(rotating.options, Vec3(0.0, 0.1, 0.0), Vec3(-25.0, 0.0, 1.0), base);
   EXPECT_GT(rotating.options.speed_mps, 0.0);
   EXPECT_FALSE(rotating == key);
   EXPECT_NE(DigestOf(rotating), DigestOf(key));
-  EXPECT_EQ(WingSolutionKeyOf(rotating), WingSolutionKeyOf(key));
+  EXPECT_EQ(WingSolutionKeyOf(rotating), WingSolutionKeyOf(key));  // a pitch rate is symmetric
+  FlowKey rolling = key;
+  SetAircraftRotation(rolling.options, Vec3(0.1, 0.0, 0.0), Vec3(-25.0, 0.0, 1.0), base);
+  EXPECT_EQ(WingSolutionKeyOf(rolling), WingSolutionKeyOf(FlowKeyOf(yawed)));
+  FlowKey yawing = key;
+  SetAircraftRotation(yawing.options, Vec3(0.0, 0.0, 0.1), Vec3(-25.0, 0.0, 1.0), base);
+  EXPECT_EQ(WingSolutionKeyOf(yawing), WingSolutionKeyOf(FlowKeyOf(yawed)));
   // A zero rotation leaves the key as it was, whatever the centre.
   FlowKey still = key;
   SetAircraftRotation(still.options, Vec3::Zero(), Vec3(-25.0, 0.0, 1.0), base);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 #include <Eigen/LU>
@@ -106,6 +107,34 @@ TEST(WingPylonAssembly, DihedralCamberAndIncidenceKeepTheirStripTerms) {
   const DirectAssembly direct = AssembleDirectly(problem);
   EXPECT_LT(MaxAbs(problem.rhs.alpha_independent - direct.rhs.alpha_independent),
             1e-15 * MaxAbs(direct.rhs.per_unit_alpha));
+}
+
+TEST(WingPylonAssembly, WithoutTheAntisymmetricPartOnlyItsMatrixAndSolutionsAreMissing) {
+  const config::Configuration config = LoadReference();
+  geometry::WingDescription wing = *config.airframe.wing;
+  wing.dihedral_rad = {4.0 * kDeg};  // so that the antisymmetric right-hand sides are not zero
+  WingPylonProblem full = AssembleWingPylonProblem(wing, config.airframe.pylons, nullptr, {}, 0.6);
+  WingPylonProblem symmetric_only =
+      AssembleWingPylonProblem(wing, config.airframe.pylons, nullptr, {}, 0.6, {}, /*with_antisymmetric=*/false);
+  EXPECT_EQ(symmetric_only.influence_antisymmetric.size(), 0);
+  ASSERT_EQ(symmetric_only.influence.rows(), full.influence.rows());
+  EXPECT_TRUE(symmetric_only.influence == full.influence);
+  EXPECT_EQ(symmetric_only.rhs.per_unit_sideslip, full.rhs.per_unit_sideslip);
+  const WingPylonSolution a = WingPylonSolution::Solve(std::move(full));
+  const WingPylonSolution s = WingPylonSolution::Solve(std::move(symmetric_only));
+  ASSERT_TRUE(a.HasAntisymmetric());
+  EXPECT_FALSE(s.HasAntisymmetric());
+  // The symmetric part does not depend on whether the other was solved: bit for bit.
+  EXPECT_EQ(s.AlphaIndependentCirculation(), a.AlphaIndependentCirculation());
+  EXPECT_EQ(s.CirculationPerUnitAlpha(), a.CirculationPerUnitAlpha());
+  EXPECT_EQ(s.CirculationPerUnitPitchRate(), a.CirculationPerUnitPitchRate());
+  LatticeOnset onset;
+  onset.alpha_rad = 0.05;
+  onset.w_over_v_A_pm = Vec3(0.0, 1e-3, 0.0);  // a pitch rate is symmetric
+  EXPECT_EQ(s.Circulation(onset).symmetric, a.Circulation(onset).symmetric);
+  onset.sideslip_rad = 0.02;
+  EXPECT_THROW(s.Circulation(onset), std::invalid_argument);
+  EXPECT_NO_THROW(a.Circulation(onset));
 }
 
 TEST(WingPylonAssembly, FlatWingStripsAreLeftOutAtItsOwnControlPoints) {

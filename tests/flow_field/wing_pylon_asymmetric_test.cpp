@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <stdexcept>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -188,6 +189,39 @@ TEST(WingPylonAsymmetric, ZeroSideslipAndRatesGiveTheSymmetricFlowBitForBit) {
   a.Velocity(p, ua, workspace);
   b.Velocity(p, ub, workspace);
   EXPECT_TRUE((ua.x == ub.x).all() && (ua.y == ub.y).all() && (ua.z == ub.z).all());
+}
+
+TEST(WingPylonAsymmetric, OnlyAFlowWithSideslipRollOrYawSolvesTheAntisymmetricPart) {
+  const geometry::AirframeDescription airframe = TestAirframe();
+  AirframeFlowOptions plain;
+  plain.mach = 0.6;
+  plain.alpha_rad = 3.0 * kDeg;
+  AirframeFlowOptions pitching = plain;
+  pitching.w_aircraft_A_radps = Vec3(0.0, 0.2, 0.0);
+  pitching.speed_mps = 150.0;
+  AirframeFlowOptions yawed = plain;
+  yawed.sideslip_rad = 2.0 * kDeg;
+  AirframeFlowOptions rolling = pitching;
+  rolling.w_aircraft_A_radps = Vec3(0.3, 0.0, 0.0);
+  AirframeFlowOptions yawing = pitching;
+  yawing.w_aircraft_A_radps = Vec3(0.0, 0.0, 0.1);
+  EXPECT_FALSE(NeedsAntisymmetricLattice(plain));
+  EXPECT_FALSE(NeedsAntisymmetricLattice(pitching));
+  EXPECT_TRUE(NeedsAntisymmetricLattice(yawed));
+  EXPECT_TRUE(NeedsAntisymmetricLattice(rolling));
+  EXPECT_TRUE(NeedsAntisymmetricLattice(yawing));
+  const AirframeFlow a = AirframeFlow::Build(airframe, plain), q = AirframeFlow::Build(airframe, pitching);
+  EXPECT_FALSE(a.WingPylon().Solution()->HasAntisymmetric());
+  EXPECT_FALSE(q.WingPylon().Solution()->HasAntisymmetric());
+  const AirframeFlow b = AirframeFlow::Build(airframe, yawed);
+  ASSERT_TRUE(b.WingPylon().Solution()->HasAntisymmetric());
+  EXPECT_FALSE(b.WingPylon().IsSymmetric());
+  // A symmetric-only solution cannot serve an asymmetric onset: the error, not a silent zero.
+  EXPECT_THROW(AirframeFlow::Build(airframe, yawed, a.WingPylon().Solution()), std::invalid_argument);
+  EXPECT_THROW(AirframeFlow::Build(airframe, rolling, a.WingPylon().Solution()), std::invalid_argument);
+  // A full solution serves a symmetric flow with the symmetric-only flow's circulations bit for bit.
+  const AirframeFlow c = AirframeFlow::Build(airframe, plain, b.WingPylon().Solution());
+  EXPECT_TRUE((c.WingPylon().Circulation() == a.WingPylon().Circulation()).all());
 }
 
 TEST(WingPylonAsymmetric, ARotationNeedsASpeed) {
