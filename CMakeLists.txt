@@ -26,6 +26,7 @@ option(STORESEP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (-Werror)"
 include(cmake/StoresepOptions.cmake)
 include(cmake/StoresepDependencies.cmake)
 include(cmake/StoresepGcc105593.cmake)
+include(cmake/StoresepOpenBlas.cmake)
 
 add_subdirectory(engine)
 add_subdirectory(sweep)

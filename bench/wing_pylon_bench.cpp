@@ -15,6 +15,7 @@
 #include <benchmark/benchmark.h>
 
 #include "engine/config/config_reader.hpp"
+#include "engine/flow/dense_lu.hpp"
 #include "engine/flow/source_strip_field.hpp"
 #include "engine/flow/wing_pylon_field.hpp"
 #include "engine/flow/wing_pylon_solution.hpp"
@@ -127,6 +128,7 @@ void BM_BuildAndSolve(benchmark::State& state) {
     benchmark::DoNotOptimize(flow::WingPylonSolution::Solve(std::move(problem), with_antisymmetric).Circulation(0.1).data());
   }
   state.counters["n_vortices"] = n;
+  state.SetLabel(flow::DenseLuBackend());  // which library factored (cmake/StoresepOpenBlas.cmake)
 }
 const std::vector<std::string> kLatticeArgs = {"chordwise", "spanwise", "pylon_rows", "antisym", "strip_cols"};
 BENCHMARK(BM_BuildAndSolve)->ArgNames(kLatticeArgs)->Args({4, 12, 2, 1, 1})->Unit(benchmark::kMillisecond);

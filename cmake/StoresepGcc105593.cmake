@@ -14,6 +14,7 @@
 
 set(storesep_gcc105593_sources
   storesep_flow engine/flow/body_source_fit.cpp
+  storesep_flow engine/flow/dense_lu.cpp
   storesep_flow engine/flow/horseshoe_vortex.cpp
   storesep_flow engine/flow/source_strip_field.cpp
   storesep_flow engine/flow/wing_pylon_loads.cpp
@@ -25,6 +26,7 @@ set(storesep_gcc105593_sources
   flow_analytic_bodies_test tests/flow/analytic_bodies_test.cpp
   flow_reference_bodies_test tests/flow/reference_bodies_test.cpp
   flow_packet_atan2_test tests/flow/packet_atan2_test.cpp
+  flow_dense_lu_test tests/flow/dense_lu_test.cpp
   flow_airframe_flow_test tests/flow_field/airframe_flow_test.cpp
   flow_wing_pylon_flow_test tests/flow_field/wing_pylon_flow_test.cpp
   flow_wing_pylon_lattice_test tests/flow_field/wing_pylon_lattice_test.cpp

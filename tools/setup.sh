@@ -12,6 +12,7 @@ packages=(
   libeigen3-dev libtbb-dev libhdf5-dev nlohmann-json3-dev
   libboost-dev libboost-math-dev libcli11-dev librandom123-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libopenblas-serial-dev  # the lattice's LU (cmake/StoresepOpenBlas.cmake); found by its own directory
   python3 python3-jsonschema python3-numpy python3-h5py python3-matplotlib python3-pandas
   chromium  # headless, for the test that renders `storesep report`'s page (tools_report_html)
   munge slurm-wlm  # the single-node Slurm cluster the cluster tests start (tests/cluster)

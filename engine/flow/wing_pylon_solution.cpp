@@ -4,9 +4,9 @@
 #include <stdexcept>
 
 #include <Eigen/Geometry>
-#include <Eigen/LU>
 
 #include "engine/common/input_error.hpp"
+#include "engine/flow/dense_lu.hpp"
 
 namespace storesep::flow {
 
@@ -39,11 +39,11 @@ WingPylonProblem AssembleWingPylonProblem(const geometry::WingDescription& wing,
 }
 
 WingPylonSolution WingPylonSolution::Solve(WingPylonProblem problem, bool with_antisymmetric) {
-  // Factored in place (Eigen's inplace decomposition through Ref): no copy of the n^2 matrix into
-  // fresh pages, which cost about as much as a third of the factorisation itself at n = 3000.
-  const Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXd>> lu(problem.influence);
+  // Factored in place (DenseLu): no copy of the n^2 matrix into fresh pages, which cost about as
+  // much as a third of the factorisation itself at n = 3000.
+  const DenseLu lu(problem.influence);
   // Partial pivoting does not detect singularity; a vanishing reciprocal condition estimate does.
-  const double rcond = lu.rcond();
+  const double rcond = lu.Rcond();
   // Only the geometry makes it singular (coincident or degenerate panels, e.g. two pylons at the
   // same span station): an input error, reported on the wing that carries the lattice.
   if (!(rcond > 1e-14)) {
@@ -53,15 +53,15 @@ WingPylonSolution WingPylonSolution::Solve(WingPylonProblem problem, bool with_a
     throw InputError("/wing", message.str());
   }
   WingPylonSolution solution;
-  solution.gamma0_ = lu.solve(problem.rhs.alpha_independent);
-  solution.gamma1_ = lu.solve(problem.rhs.per_unit_alpha);
-  solution.gamma_q_ = lu.solve(problem.rhs.per_unit_pitch_rate);
+  solution.gamma0_ = lu.Solve(problem.rhs.alpha_independent);
+  solution.gamma1_ = lu.Solve(problem.rhs.per_unit_alpha);
+  solution.gamma_q_ = lu.Solve(problem.rhs.per_unit_pitch_rate);
   if (with_antisymmetric && problem.influence_antisymmetric.size() > 0) {
-    const Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXd>> lu_a(problem.influence_antisymmetric);
-    if (lu_a.rcond() > 1e-14) {
-      solution.gamma_beta_ = lu_a.solve(problem.rhs.per_unit_sideslip);
-      solution.gamma_p_ = lu_a.solve(problem.rhs.per_unit_roll_rate);
-      solution.gamma_r_ = lu_a.solve(problem.rhs.per_unit_yaw_rate);
+    const DenseLu lu_a(problem.influence_antisymmetric);
+    if (lu_a.Rcond() > 1e-14) {
+      solution.gamma_beta_ = lu_a.Solve(problem.rhs.per_unit_sideslip);
+      solution.gamma_p_ = lu_a.Solve(problem.rhs.per_unit_roll_rate);
+      solution.gamma_r_ = lu_a.Solve(problem.rhs.per_unit_yaw_rate);
     }
   }
   solution.stretch_ = problem.stretch;

@@ -46,3 +46,8 @@ storesep_add_test(NAME flow_field_table_test
   SOURCES field_table_test.cpp
   LIBS storesep::flow
   LABELS unit)
+# The lattice matrices' in-place LU (OpenBLAS dgetrf or Eigen): known solutions, condition numbers, threads.
+storesep_add_test(NAME flow_dense_lu_test
+  SOURCES dense_lu_test.cpp
+  LIBS storesep::flow
+  LABELS unit)
