@@ -3,8 +3,8 @@
 # The serial variant is found by its own directory, not through /usr/lib/<arch>/libopenblas.so or
 # libblas.so.3, which Debian's alternatives may point at the pthread/OpenMP variants (threads of
 # their own under the sweep's TBB threads) or at the reference BLAS (slower than Eigen).
-# Which library factors at run time: flow::DenseLuBackend() (`storesep --version`, results files'
-# instruction_set attribute).
+# Which library factors, and which kernels OpenBLAS chose for this CPU, at run time:
+# flow::DenseLuBackend(), printed by `storesep --version` and as wing_pylon_bench's label.
 option(STORESEP_OPENBLAS "Factor the lattice matrices with the serial OpenBLAS's dgetrf when it is installed" ON)
 set(storesep_openblas_library "")
 if(STORESEP_OPENBLAS)

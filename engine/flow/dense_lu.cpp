@@ -70,8 +70,7 @@ DenseLu::DenseLu(Eigen::Ref<Eigen::MatrixXd> matrix) : lu_(matrix) {
   // Eigen's decomposition through Ref factors in place (no copy of the matrix into fresh pages).
   const Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXd>> lu(lu_);
   rcond_ = lu.rcond();
-  // Eigen keeps the row permutation as a transpositions-free permutation; LAPACK-style pivots
-  // are not needed: the factors stay in lu_, the permutation's indices in pivots_.
+  // The factors stay in lu_; of the decomposition only its row permutation P (P A = L U) is kept.
   pivots_ = lu.permutationP().indices();
 #endif
 }

@@ -8,8 +8,9 @@
 // TBB threads each factor their own matrix and the bits do not depend on how many there are.
 //
 // Thread safety: a DenseLu is used by one thread. Different DenseLu objects may be used from
-// different threads; with OpenBLAS their calls into it are serialised (its serial variant keeps
-// unlocked internal buffers), which costs nothing while at most one lattice is being solved.
+// different threads; with OpenBLAS their calls into it are serialised by a mutex (Debian's serial
+// variant imports no locking primitives, and OpenBLAS built without USE_LOCKING shares its work
+// buffers between callers), which costs nothing while at most one lattice is being solved.
 
 #include <string>
 

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "engine/common/input_error.hpp"
+#include "engine/flow/dense_lu.hpp"
 #include "sweep/build_info.hpp"
 #include "sweep/hdf5_handles.hpp"
 #include "tools/storesep/envelope_command.hpp"
@@ -45,7 +46,7 @@ int main(int argc, char** argv) {
   CLI::App app{"storesep: six-degree-of-freedom store separation trajectories up to the critical Mach number"};
   const storesep::sweep::BuildInfo& build = storesep::sweep::ThisBuild();
   app.set_version_flag("--version", "storesep " + build.software_version + " (" + build.build_type + ", " +
-                                        build.instruction_set + ")");
+                                        build.instruction_set + "; lattice LU " + storesep::flow::DenseLuBackend() + ")");
   app.require_subcommand(1);
 
   std::vector<std::string> validate_files;
