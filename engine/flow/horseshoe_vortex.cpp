@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 #include "engine/flow/batch_sizes.hpp"
 #include "engine/flow/field_packets.hpp"
@@ -120,6 +125,24 @@ inline void ChunkVelocity(const LegGeometry& g, const PointPacket& p, Symmetry s
     vy += iy;
     vz -= iz;
   }
+}
+
+// A lattice matrix is written once, column after column, right after its allocation: with 4 KiB
+// pages its first touch took a tenth of the 3,072-vortex build and solve in page faults (perf).
+// Transparent huge pages, where the kernel offers them on request (THP "madvise"), make that about
+// 500 times fewer faults; elsewhere the hint is ignored. Only whole 2 MiB pages inside the block.
+void AdviseHugePages(Eigen::MatrixXd& matrix) {
+#ifdef __linux__
+  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
+  const auto bytes = static_cast<std::uintptr_t>(matrix.size()) * sizeof(double);
+  if (bytes < 2 * kHugePage) return;
+  const auto begin = reinterpret_cast<std::uintptr_t>(matrix.data());
+  const std::uintptr_t first = (begin + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t last = (begin + bytes) & ~(kHugePage - 1);
+  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // a hint: failure is harmless
+#else
+  (void)matrix;
+#endif
 }
 
 LegGeometry GeometryOf(const HorseshoeSet& set, Eigen::Index j) {
@@ -276,6 +299,53 @@ Eigen::MatrixXd CalcNormalWashMatrix(const HorseshoeSet& horseshoes, const Vec3B
     }
   }
   return matrix;
+}
+
+// Flattened: HorseshoeF, called twice per pair here, was otherwise kept out of line with its
+// packets passed through memory (perf: a fifth of this function's time).
+[[gnu::flatten]] void CalcMirroredNormalWashMatrices(const HorseshoeSet& horseshoes, const Vec3Batch& p_control_I,
+                                                     const Vec3Batch& n_control_I, Eigen::MatrixXd& symmetric,
+                                                     Eigen::MatrixXd* antisymmetric) {
+  RequireEqualSizes("CalcMirroredNormalWashMatrices", "n_control_I", n_control_I.size(), "p_control_I",
+                    p_control_I.size());
+  const Eigen::Index rows = p_control_I.size(), columns = horseshoes.size();
+  symmetric.resize(rows, columns);
+  AdviseHugePages(symmetric);
+  if (antisymmetric) {
+    antisymmetric->resize(rows, columns);
+    AdviseHugePages(*antisymmetric);
+  }
+  for (Eigen::Index begin = 0; begin < rows; begin += kPacketSize) {
+    const PointPacket p = LoadPointPacket(p_control_I, begin);
+    const PointPacket n = LoadPointPacket(n_control_I, begin);
+    const Packet my = -p.y;
+    // Column-major: a full packet of control points is kPacketSize contiguous rows of column j.
+    const bool full = p.count == kPacketSize;
+    for (Eigen::Index j = 0; j < columns; ++j) {
+      const LegGeometry g = GeometryOf(horseshoes, j);
+      Packet vx, vy, vz, ix, iy, iz;
+      HorseshoeF<Packet>(g, p.x, p.y, p.z, vx, vy, vz);
+      HorseshoeF<Packet>(g, p.x, my, p.z, ix, iy, iz);
+      // The image's normal wash: the mirrored normal (n_eta -> -n_eta) on the velocity at the mirrored point.
+      const Packet self = kInv4Pi * (n.x * vx + n.y * vy + n.z * vz);
+      const Packet image = kInv4Pi * (n.x * ix - n.y * iy + n.z * iz);
+      const Packet sum = self + image;
+      double* s_column = symmetric.col(j).data() + begin;
+      if (full) {
+        Packet::Map(s_column) = sum;
+      } else {
+        for (Eigen::Index k = 0; k < p.count; ++k) s_column[k] = sum(k);
+      }
+      if (!antisymmetric) continue;
+      const Packet difference = self - image;
+      double* a_column = antisymmetric->col(j).data() + begin;
+      if (full) {
+        Packet::Map(a_column) = difference;
+      } else {
+        for (Eigen::Index k = 0; k < p.count; ++k) a_column[k] = difference(k);
+      }
+    }
+  }
 }
 
 }  // namespace storesep::flow

@@ -4,9 +4,9 @@
 #include <stdexcept>
 
 #include <Eigen/Geometry>
-#include <Eigen/LU>
 
 #include "engine/common/input_error.hpp"
+#include "engine/flow/dense_lu.hpp"
 
 namespace storesep::flow {
 
@@ -14,7 +14,7 @@ WingPylonProblem AssembleWingPylonProblem(const geometry::WingDescription& wing,
                                           const std::vector<geometry::PylonDescription>& pylons,
                                           const geometry::BodyProfile* fuselage,
                                           std::span<const PointSourceSet* const> body_sources, double mach,
-                                          const WingPylonOptions& options) {
+                                          const WingPylonOptions& options, bool with_antisymmetric) {
   WingPylonProblem problem;
   problem.stretch = MachStretch(mach);
   problem.lattice = LayOutWingPylonLattice(wing, pylons, problem.stretch, options.core_fraction);
@@ -28,32 +28,22 @@ WingPylonProblem AssembleWingPylonProblem(const geometry::WingDescription& wing,
 
   // The image horseshoe's velocity at a control point p is the mirror (eta -> -eta) of the
   // horseshoe's own velocity at the mirrored point p~, so its normal wash there is n~ . v(p~) with
-  // the mirrored normal n~: the image matrix is the self matrix of the mirrored control points.
-  // Each part is evaluated once (half the horseshoe evaluations of assembling self + image and
-  // self - image separately) and the two matrices are formed in place from them.
+  // the mirrored normal n~. Each pair is evaluated once at p and once at p~ and both matrices are
+  // written from those two evaluations (CalcMirroredNormalWashMatrices); without the antisymmetric
+  // part its matrix is neither evaluated nor allocated.
   const HorseshoeSet horseshoes(lattice.horseshoes);
-  Vec3Batch mirrored_points_I = lattice.control_points_I, mirrored_normals_I = lattice.normals_I;
-  mirrored_points_I.y = -mirrored_points_I.y;
-  mirrored_normals_I.y = -mirrored_normals_I.y;
-  problem.influence = CalcNormalWashMatrix(horseshoes, lattice.control_points_I, lattice.normals_I, Symmetry::kNone);
-  problem.influence_antisymmetric = CalcNormalWashMatrix(horseshoes, mirrored_points_I, mirrored_normals_I, Symmetry::kNone);
-  double* self_then_symmetric = problem.influence.data();
-  double* image_then_antisymmetric = problem.influence_antisymmetric.data();
-  for (Eigen::Index k = 0; k < problem.influence.size(); ++k) {
-    const double self = self_then_symmetric[k], image = image_then_antisymmetric[k];
-    self_then_symmetric[k] = self + image;
-    image_then_antisymmetric[k] = self - image;
-  }
+  CalcMirroredNormalWashMatrices(horseshoes, lattice.control_points_I, lattice.normals_I, problem.influence,
+                                 with_antisymmetric ? &problem.influence_antisymmetric : nullptr);
   problem.rhs = AssembleBoundaryConditions(lattice, problem.stretch, problem.external_velocity_I);
   return problem;
 }
 
 WingPylonSolution WingPylonSolution::Solve(WingPylonProblem problem, bool with_antisymmetric) {
-  // Factored in place (Eigen's inplace decomposition through Ref): no copy of the n^2 matrix into
-  // fresh pages, which cost about as much as a third of the factorisation itself at n = 3000.
-  const Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXd>> lu(problem.influence);
+  // Factored in place (DenseLu): no copy of the n^2 matrix into fresh pages, which cost about as
+  // much as a third of the factorisation itself at n = 3000.
+  const DenseLu lu(problem.influence);
   // Partial pivoting does not detect singularity; a vanishing reciprocal condition estimate does.
-  const double rcond = lu.rcond();
+  const double rcond = lu.Rcond();
   // Only the geometry makes it singular (coincident or degenerate panels, e.g. two pylons at the
   // same span station): an input error, reported on the wing that carries the lattice.
   if (!(rcond > 1e-14)) {
@@ -63,15 +53,15 @@ WingPylonSolution WingPylonSolution::Solve(WingPylonProblem problem, bool with_a
     throw InputError("/wing", message.str());
   }
   WingPylonSolution solution;
-  solution.gamma0_ = lu.solve(problem.rhs.alpha_independent);
-  solution.gamma1_ = lu.solve(problem.rhs.per_unit_alpha);
-  solution.gamma_q_ = lu.solve(problem.rhs.per_unit_pitch_rate);
+  solution.gamma0_ = lu.Solve(problem.rhs.alpha_independent);
+  solution.gamma1_ = lu.Solve(problem.rhs.per_unit_alpha);
+  solution.gamma_q_ = lu.Solve(problem.rhs.per_unit_pitch_rate);
   if (with_antisymmetric && problem.influence_antisymmetric.size() > 0) {
-    const Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXd>> lu_a(problem.influence_antisymmetric);
-    if (lu_a.rcond() > 1e-14) {
-      solution.gamma_beta_ = lu_a.solve(problem.rhs.per_unit_sideslip);
-      solution.gamma_p_ = lu_a.solve(problem.rhs.per_unit_roll_rate);
-      solution.gamma_r_ = lu_a.solve(problem.rhs.per_unit_yaw_rate);
+    const DenseLu lu_a(problem.influence_antisymmetric);
+    if (lu_a.Rcond() > 1e-14) {
+      solution.gamma_beta_ = lu_a.Solve(problem.rhs.per_unit_sideslip);
+      solution.gamma_p_ = lu_a.Solve(problem.rhs.per_unit_roll_rate);
+      solution.gamma_r_ = lu_a.Solve(problem.rhs.per_unit_yaw_rate);
     }
   }
   solution.stretch_ = problem.stretch;
