@@ -57,7 +57,7 @@ struct ExecutionSummary {
   std::size_t recorded = 0;     ///< outcomes handed to the sink
   std::size_t failed = 0;       ///< of those, IsFailure(status)
   std::size_t flows_built = 0;  ///< successful or not
-  std::size_t wing_solutions_built = 0;  ///< lattices factored and solved (one per airframe and Mach)
+  std::size_t wing_solutions_built = 0;  ///< lattices factored and solved (one per assembly::WingSolutionKeyOf)
   std::size_t refused = 0;  ///< runs recorded invalid_input because their flow is supercritical under "refuse"
 };
 

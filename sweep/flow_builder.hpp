@@ -35,10 +35,10 @@ std::shared_ptr<const flow::AirframeFlow> BuildAirframeFlow(const config::Config
 /// the flows are bit for bit those of BuildAirframeFlow. The default of StudyOptions.
 FlowBuilder CachedFlowBuilder(std::shared_ptr<flow::BodySourceFitCache> fits = std::make_shared<flow::BodySourceFitCache>());
 
-/// One wing-pylon solution per key (FlowGroup::wing_solution_key: airframe and Mach number, compared
-/// by value), so the
-/// lattice is factored and solved once per Mach number however many alphas and released stores
-/// a study has (the solution superposes any alpha, wing_pylon_solution.hpp). The first group of a
+/// One wing-pylon solution per key (FlowGroup::wing_solution_key: airframe, Mach number and whether
+/// the antisymmetric part is needed, compared by value, assembly::WingSolutionKeyOf), so the
+/// lattice is factored and solved once per Mach number (twice when some flows yaw or roll and some
+/// do not) however many alphas and released stores a study has (the solution superposes any alpha, wing_pylon_solution.hpp). The first group of a
 /// key builds its flow from scratch and publishes the solution; groups of the same key that
 /// arrive meanwhile wait for it (tbb::collaborative_call_once: a waiting TBB worker helps rather
 /// than blocks) instead of solving it again. A build that throws publishes nothing, so the next

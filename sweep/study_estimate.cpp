@@ -6,6 +6,8 @@
 
 #include <tbb/info.h>
 
+#include "sweep/field_evaluation_policy.hpp"
+
 namespace storesep::sweep {
 namespace {
 
@@ -33,11 +35,14 @@ StudyEstimate EstimateStudyDuration(const StudyPlan& plan, const RunFunctionFact
     const PlannedRun& run = plan.flows[group].first_run;
     const MaterializedRun materialized = MaterializeRun(plan, run);
     if (!materialized.configuration) continue;
+    // As the executor resolves it: a flow "auto" tabulates costs its table and runs faster.
+    config::Configuration configuration = *materialized.configuration;
+    ResolveFieldEvaluation(configuration, plan.flows[group].runs.size());
     auto start = std::chrono::steady_clock::now();
-    const auto flow = build_flow(*materialized.configuration, nullptr);
+    const auto flow = build_flow(configuration, nullptr);
     build_total += SecondsSince(start);
     start = std::chrono::steady_clock::now();
-    (void)run_function(*materialized.configuration, *flow);
+    (void)run_function(configuration, *flow);
     trajectory_total += SecondsSince(start);
     estimate.calibration_runs.push_back(run.run_id);
   }

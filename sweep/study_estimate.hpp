@@ -22,7 +22,9 @@ struct StudyEstimate {
 };
 
 /// Calibrates on up to `calibration_runs` valid runs taken from different flow groups (the first,
-/// then the last, then evenly between) so that Mach and alpha extremes are represented.
+/// then the last, then evenly between) so that Mach and alpha extremes are represented. "auto"
+/// field evaluation is resolved per group as the executor resolves it (a tabulated group's build
+/// includes its table).
 /// threads <= 0 means all cores.
 StudyEstimate EstimateStudyDuration(const StudyPlan& plan, const RunFunctionFactory& make_run, const FlowBuilder& build_flow,
                                     int threads, int calibration_runs = 2);

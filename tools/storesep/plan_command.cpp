@@ -10,6 +10,7 @@
 
 #include "engine/trajectory/history_channels.hpp"
 #include "sweep/designs.hpp"
+#include "sweep/flow_builder.hpp"
 #include "sweep/hashing.hpp"
 #include "sweep/planner.hpp"
 #include "sweep/shard_partition.hpp"
@@ -141,7 +142,7 @@ int RunPlan(const PlanRequest& request, std::ostream& out, std::ostream& err) {
   std::optional<sweep::ShardPartition> partition;
   if (request.shards > 0) partition = sweep::PartitionStudy(plan, request.shards);
   std::optional<sweep::StudyEstimate> estimate;
-  if (request.estimate) estimate = sweep::EstimateStudyDuration(plan, CliRunFunction(trajectory::AnyHistoryChannelNeedsLoads(plan.spec.outputs.channels)), sweep::BuildAirframeFlow, request.threads);
+  if (request.estimate) estimate = sweep::EstimateStudyDuration(plan, CliRunFunction(trajectory::AnyHistoryChannelNeedsLoads(plan.spec.outputs.channels)), sweep::CachedFlowBuilder(), request.threads);
   if (request.json) {
     nlohmann::json document;
     document["spec"] = spec_file;
