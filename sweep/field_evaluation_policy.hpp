@@ -30,12 +30,14 @@ namespace storesep::sweep {
 /// mer_fuselage 1.03 s / (55 - 17) ms = 27, ter_sc 1.29 s / (49 - 11) ms = 34 (wall times under
 /// load; the finned reference measured so gives 1.52 s / (150 - 10) ms = 11, so these N* are
 /// uncertain by about 1.5x). Before the faster kernels the figures were 2.7 s / 0.18 s = 15
-/// (finned): the build and the direct run both scale with one direct point evaluation, so N* barely
-/// moved and 32 stays. A faster tabulated evaluation lowers t_tabulated and N* only a little
-/// (t_tabulated -> 0 gives N* = 13 on the finned reference); a cheaper table build lowers N* in
-/// proportion: recompute 2 N* with the formula above. Continuous designs such as a Latin
-/// hypercube (one run per flow) and the smoke study (8 runs per flow) stay direct.
-inline constexpr std::size_t kAutoTabulateMinRuns = 32;
+/// (finned). The table then gained a blend band and a 3-cell margin per grid (field_table.hpp,
+/// 399k nodes), so that it hands over smoothly to direct evaluation: on a quiet machine
+/// (field_table_bench, 2026-12-18) it builds in 1.11 s and the finned 1-s trajectory takes 45 ms
+/// direct and 10.8 ms tabulated, N* = 1.11 / 0.034 = 32 and 2 N* = 65, hence 64. A faster
+/// tabulated evaluation lowers N* only a little; a cheaper table build lowers it in proportion:
+/// recompute 2 N* with the formula above. Continuous designs such as a Latin hypercube (one run
+/// per flow) and the smoke study (8 runs per flow) stay direct.
+inline constexpr std::size_t kAutoTabulateMinRuns = 64;
 
 /// Replaces "auto" by "tabulated" when the flow serves at least kAutoTabulateMinRuns runs (all
 /// of its group, done or not, so that a resumed study resolves it the same way), else by "direct".

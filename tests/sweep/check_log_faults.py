@@ -203,7 +203,10 @@ def during_runs():
     if not 0 < logged < runs // 4:
         fail(f"{logged} of {runs} runs logged before the limit, expected a few dozen")
     # Every run after the failure would be lost: the workers stop at once instead of computing them.
-    if failed_s > 0.25 * whole_s:
+    # Workers that went on would take about the whole study's time; stopped ones take the start-up
+    # (plan, flow and lattice builds, a fixed cost) plus under a quarter of the runs, so half the
+    # whole study's time separates the two even where runs are cheap next to the start-up.
+    if failed_s > 0.5 * whole_s:
         fail(f"the failed sweep took {failed_s:.1f} s, the whole study {whole_s:.1f} s: the workers went on")
     if f"{logged} of {runs} runs are logged" not in message:
         fail(f"the message does not say how many runs are kept:\n{message}")
