@@ -141,6 +141,44 @@ BENCHMARK(BM_BuildAndSolve)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 
+// The symmetric matrix of the 3,072-vortex lattice factored and solved for its three per-unit
+// right-hand sides alone (a copy per iteration, not timed), range(5) = 1 in mixed precision
+// (float LU + double refinement), 0 in double in place: the LU part of BM_BuildAndSolve.
+void BM_LatticeLu(benchmark::State& state) {
+  const LatticeCase c = CaseOf(state);
+  const auto problem = flow::AssembleWingPylonProblem(c.wing, c.pylons, nullptr, {}, 0.4, c.options, false);
+  Eigen::MatrixXd b(problem.influence.rows(), 3);
+  b << problem.rhs.alpha_independent, problem.rhs.per_unit_alpha, problem.rhs.per_unit_pitch_rate;
+  const auto precision = state.range(5) != 0 ? flow::LuPrecision::kMixed : flow::LuPrecision::kDouble;
+  Eigen::MatrixXd matrix, x;
+  double rcond = 0.0;
+  int steps = 0, mixed = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    matrix = problem.influence;
+    state.ResumeTiming();
+    flow::DenseLu lu(matrix, {.precision = precision});
+    x = lu.SolveColumns(b);
+    benchmark::DoNotOptimize(x.data());
+    rcond = lu.Rcond();
+    steps = lu.RefinementSteps();
+    mixed = lu.Precision() == flow::LuPrecision::kMixed;
+  }
+  // After the timed loop: the largest difference from the double solution, relative to max|x|.
+  matrix = problem.influence;
+  const Eigen::MatrixXd x_double = flow::DenseLu(matrix, {.precision = flow::LuPrecision::kDouble}).SolveColumns(b);
+  state.counters["max_rel_dx"] = (x - x_double).cwiseAbs().maxCoeff() / x_double.cwiseAbs().maxCoeff();
+  state.counters["rcond"] = rcond;
+  state.counters["refinement_steps"] = steps;
+  state.counters["mixed"] = mixed;
+}
+BENCHMARK(BM_LatticeLu)
+    ->ArgNames({"chordwise", "spanwise", "pylon_rows", "antisym", "strip_cols", "mixed"})
+    ->Args({12, 255, 3, 0, 1, 0})
+    ->Args({12, 255, 3, 0, 1, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+
 // The path before issue 17, through the public kernels: self + image and self - image matrices
 // each with its image kernel, every strip at every control point, LU of a copy. Reports the
 // largest difference of its circulations (Gamma_0, Gamma_1, Gamma_beta; m per unit V) from

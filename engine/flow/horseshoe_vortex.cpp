@@ -2,15 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <numbers>
-
-#ifdef __linux__
-#include <sys/mman.h>
-#endif
 
 #include "engine/flow/batch_sizes.hpp"
 #include "engine/flow/field_packets.hpp"
+#include "engine/flow/huge_pages.hpp"
 
 namespace storesep::flow {
 namespace {
@@ -125,24 +121,6 @@ inline void ChunkVelocity(const LegGeometry& g, const PointPacket& p, Symmetry s
     vy += iy;
     vz -= iz;
   }
-}
-
-// A lattice matrix is written once, column after column, right after its allocation: with 4 KiB
-// pages its first touch took a tenth of the 3,072-vortex build and solve in page faults (perf).
-// Transparent huge pages, where the kernel offers them on request (THP "madvise"), make that about
-// 500 times fewer faults; elsewhere the hint is ignored. Only whole 2 MiB pages inside the block.
-void AdviseHugePages(Eigen::MatrixXd& matrix) {
-#ifdef __linux__
-  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
-  const auto bytes = static_cast<std::uintptr_t>(matrix.size()) * sizeof(double);
-  if (bytes < 2 * kHugePage) return;
-  const auto begin = reinterpret_cast<std::uintptr_t>(matrix.data());
-  const std::uintptr_t first = (begin + kHugePage - 1) & ~(kHugePage - 1);
-  const std::uintptr_t last = (begin + bytes) & ~(kHugePage - 1);
-  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // a hint: failure is harmless
-#else
-  (void)matrix;
-#endif
 }
 
 LegGeometry GeometryOf(const HorseshoeSet& set, Eigen::Index j) {

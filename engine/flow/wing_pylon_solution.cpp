@@ -1,6 +1,8 @@
 #include "engine/flow/wing_pylon_solution.hpp"
 
+#include <initializer_list>
 #include <sstream>
+#include <utility>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -39,11 +41,20 @@ WingPylonProblem AssembleWingPylonProblem(const geometry::WingDescription& wing,
 }
 
 WingPylonSolution WingPylonSolution::Solve(WingPylonProblem problem, bool with_antisymmetric) {
-  // Factored in place (DenseLu): no copy of the n^2 matrix into fresh pages, which cost about as
-  // much as a third of the factorisation itself at n = 3000.
-  const DenseLu lu(problem.influence);
+  // The per-unit right-hand sides of one matrix are solved together (one refinement loop,
+  // DenseLu). Mixed precision keeps the double matrix for the residuals, and factors a float
+  // copy (n^2 * 4 bytes more while it is solved); a double fallback factors in place.
+  const auto solve = [](Eigen::MatrixXd& matrix, std::initializer_list<const Eigen::VectorXd*> rhs) {
+    Eigen::MatrixXd b(matrix.rows(), static_cast<Eigen::Index>(rhs.size()));
+    Eigen::Index j = 0;
+    for (const Eigen::VectorXd* column : rhs) b.col(j++) = *column;
+    DenseLu lu(matrix);
+    Eigen::MatrixXd x = lu.SolveColumns(b);
+    return std::pair{std::move(x), lu.Rcond()};
+  };
+  const auto [gamma_s, rcond] = solve(problem.influence, {&problem.rhs.alpha_independent, &problem.rhs.per_unit_alpha,
+                                                          &problem.rhs.per_unit_pitch_rate});
   // Partial pivoting does not detect singularity; a vanishing reciprocal condition estimate does.
-  const double rcond = lu.Rcond();
   // Only the geometry makes it singular (coincident or degenerate panels, e.g. two pylons at the
   // same span station): an input error, reported on the wing that carries the lattice.
   if (!(rcond > 1e-14)) {
@@ -53,15 +64,17 @@ WingPylonSolution WingPylonSolution::Solve(WingPylonProblem problem, bool with_a
     throw InputError("/wing", message.str());
   }
   WingPylonSolution solution;
-  solution.gamma0_ = lu.Solve(problem.rhs.alpha_independent);
-  solution.gamma1_ = lu.Solve(problem.rhs.per_unit_alpha);
-  solution.gamma_q_ = lu.Solve(problem.rhs.per_unit_pitch_rate);
+  solution.gamma0_ = gamma_s.col(0);
+  solution.gamma1_ = gamma_s.col(1);
+  solution.gamma_q_ = gamma_s.col(2);
   if (with_antisymmetric && problem.influence_antisymmetric.size() > 0) {
-    const DenseLu lu_a(problem.influence_antisymmetric);
-    if (lu_a.Rcond() > 1e-14) {
-      solution.gamma_beta_ = lu_a.Solve(problem.rhs.per_unit_sideslip);
-      solution.gamma_p_ = lu_a.Solve(problem.rhs.per_unit_roll_rate);
-      solution.gamma_r_ = lu_a.Solve(problem.rhs.per_unit_yaw_rate);
+    const auto [gamma_a, rcond_a] = solve(problem.influence_antisymmetric, {&problem.rhs.per_unit_sideslip,
+                                                                            &problem.rhs.per_unit_roll_rate,
+                                                                            &problem.rhs.per_unit_yaw_rate});
+    if (rcond_a > 1e-14) {
+      solution.gamma_beta_ = gamma_a.col(0);
+      solution.gamma_p_ = gamma_a.col(1);
+      solution.gamma_r_ = gamma_a.col(2);
     }
   }
   solution.stretch_ = problem.stretch;

@@ -102,8 +102,9 @@ WingPylonProblem AssembleWingPylonProblem(const geometry::WingDescription& wing,
 /// The solved wing-pylon lattice at one Mach number.
 class WingPylonSolution {
  public:
-  /// Factors problem.influence and problem.influence_antisymmetric once each, in place (Eigen
-  /// dense partial-pivot LU) and solves for the per-unit right-hand sides. The matrices are not kept.
+  /// Factors problem.influence and problem.influence_antisymmetric once each (DenseLu: a float
+  /// LU refined in double, or in place in double when ill-conditioned) and solves for the per-unit
+  /// right-hand sides of each together. The matrices are not kept.
   /// Throws InputError if the symmetric matrix is singular; a singular antisymmetric matrix
   /// (a pylon on its own image) only makes asymmetric onsets unavailable (Circulation throws).
   /// with_antisymmetric = false skips the antisymmetric factorisation, as does a problem assembled
