@@ -13,7 +13,9 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
+#include "engine/common/input_error.hpp"
 #include "engine/config/config_reader.hpp"
+#include "engine/flow/dense_lu.hpp"
 #include "engine/flow/wing_pylon_solution.hpp"
 
 namespace storesep::flow {
@@ -60,7 +62,15 @@ void ExpectSameProblemAndSolution(const geometry::WingDescription& wing,
   const double rhs_scale = MaxAbs(direct.rhs.per_unit_alpha);
   EXPECT_LT(MaxAbs(problem.rhs.alpha_independent - direct.rhs.alpha_independent), 1e-15 * rhs_scale) << label;
   EXPECT_EQ(problem.rhs.per_unit_alpha, direct.rhs.per_unit_alpha) << label;
-  // Circulations of the in-place solve against a full-pivot factorisation of the direct system.
+  // The solve below takes the mixed-precision path (float LU refined in double; DenseLu) on
+  // these matrices, so the comparison is of that path.
+  for (const Eigen::MatrixXd* matrix : {&problem.influence, &problem.influence_antisymmetric}) {
+    Eigen::MatrixXd kept = *matrix;
+    DenseLu lu(kept);
+    lu.Solve(problem.rhs.per_unit_alpha);
+    EXPECT_EQ(lu.Precision(), LuPrecision::kMixed) << label;
+  }
+  // Circulations of the solve against a full-pivot factorisation of the direct system.
   const WingPylonSolution solution = WingPylonSolution::Solve(std::move(problem));
   const auto symmetric = direct.symmetric.fullPivLu();
   const auto antisymmetric = direct.antisymmetric.fullPivLu();
@@ -76,6 +86,28 @@ void ExpectSameProblemAndSolution(const geometry::WingDescription& wing,
 TEST(WingPylonAssembly, ReferenceWingAndPylonMatchDirectAssembly) {
   const config::Configuration config = LoadReference();
   ExpectSameProblemAndSolution(*config.airframe.wing, config.airframe.pylons, 0.6, "reference");
+  // A finer lattice (8 x 96 on the wing, about 800 vortices).
+  geometry::WingDescription fine = *config.airframe.wing;
+  fine.lattice.chordwise = 8;
+  fine.lattice.spanwise = 96;
+  ExpectSameProblemAndSolution(fine, config.airframe.pylons, 0.6, "8 x 96");
+}
+
+TEST(WingPylonAssembly, SingularLatticeIsAnInputError) {
+  // The same pylon twice: two identical sets of horseshoes and control points, so the matrix has
+  // equal rows and columns. Its float factors are singular too; the double ones decide.
+  const config::Configuration config = LoadReference();
+  std::vector<geometry::PylonDescription> twice = config.airframe.pylons;
+  twice.push_back(twice.front());
+  WingPylonProblem problem = AssembleWingPylonProblem(*config.airframe.wing, twice, nullptr, {}, 0.6);
+  try {
+    WingPylonSolution::Solve(std::move(problem));
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("singular influence matrix"), std::string::npos) << error.what();
+  }
+  EXPECT_NO_THROW(WingPylonSolution::Solve(
+      AssembleWingPylonProblem(*config.airframe.wing, config.airframe.pylons, nullptr, {}, 0.6)));
 }
 
 TEST(WingPylonAssembly, DihedralCamberAndIncidenceKeepTheirStripTerms) {
