@@ -121,13 +121,19 @@ void BM_BuildAndSolve(benchmark::State& state) {
   const LatticeCase c = CaseOf(state);
   const bool with_antisymmetric = state.range(3) != 0;
   int n = 0;
+  flow::LatticeLuInfo lu;
   for (auto _ : state) {
     // As AirframeFlow::Build: the antisymmetric matrix is not even assembled for a symmetric flow.
     auto problem = flow::AssembleWingPylonProblem(c.wing, c.pylons, nullptr, {}, 0.4, c.options, with_antisymmetric);
     n = problem.lattice.size();
-    benchmark::DoNotOptimize(flow::WingPylonSolution::Solve(std::move(problem), with_antisymmetric).Circulation(0.1).data());
+    const auto solution = flow::WingPylonSolution::Solve(std::move(problem), with_antisymmetric);
+    benchmark::DoNotOptimize(solution.Circulation(0.1).data());
+    lu = solution.SymmetricLu();
   }
   state.counters["n_vortices"] = n;
+  // The symmetric matrix's LU: 1 in mixed precision, with its refinement steps.
+  state.counters["mixed"] = lu.precision == flow::LuPrecision::kMixed;
+  state.counters["refinement_steps"] = lu.refinement_steps;
   state.SetLabel(flow::DenseLuBackend());  // which library factored (cmake/StoresepOpenBlas.cmake)
 }
 const std::vector<std::string> kLatticeArgs = {"chordwise", "spanwise", "pylon_rows", "antisym", "strip_cols"};

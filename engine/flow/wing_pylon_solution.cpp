@@ -50,13 +50,14 @@ WingPylonSolution WingPylonSolution::Solve(WingPylonProblem problem, bool with_a
     for (const Eigen::VectorXd* column : rhs) b.col(j++) = *column;
     DenseLu lu(matrix);
     Eigen::MatrixXd x = lu.SolveColumns(b);
-    return std::pair{std::move(x), lu.Rcond()};
+    return std::pair{std::move(x), LatticeLuInfo{lu.Precision(), lu.RefinementSteps(), lu.Rcond()}};
   };
-  const auto [gamma_s, rcond] = solve(problem.influence, {&problem.rhs.alpha_independent, &problem.rhs.per_unit_alpha,
+  const auto [gamma_s, lu_s] = solve(problem.influence, {&problem.rhs.alpha_independent, &problem.rhs.per_unit_alpha,
                                                           &problem.rhs.per_unit_pitch_rate});
   // Partial pivoting does not detect singularity; a vanishing reciprocal condition estimate does.
   // Only the geometry makes it singular (coincident or degenerate panels, e.g. two pylons at the
   // same span station): an input error, reported on the wing that carries the lattice.
+  const double rcond = lu_s.rcond;
   if (!(rcond > 1e-14)) {
     std::ostringstream message;
     message << "wing-pylon lattice: singular influence matrix (reciprocal condition number " << rcond
@@ -64,14 +65,16 @@ WingPylonSolution WingPylonSolution::Solve(WingPylonProblem problem, bool with_a
     throw InputError("/wing", message.str());
   }
   WingPylonSolution solution;
+  solution.symmetric_lu_ = lu_s;
   solution.gamma0_ = gamma_s.col(0);
   solution.gamma1_ = gamma_s.col(1);
   solution.gamma_q_ = gamma_s.col(2);
   if (with_antisymmetric && problem.influence_antisymmetric.size() > 0) {
-    const auto [gamma_a, rcond_a] = solve(problem.influence_antisymmetric, {&problem.rhs.per_unit_sideslip,
+    const auto [gamma_a, lu_a] = solve(problem.influence_antisymmetric, {&problem.rhs.per_unit_sideslip,
                                                                             &problem.rhs.per_unit_roll_rate,
                                                                             &problem.rhs.per_unit_yaw_rate});
-    if (rcond_a > 1e-14) {
+    solution.antisymmetric_lu_ = lu_a;
+    if (lu_a.rcond > 1e-14) {
       solution.gamma_beta_ = gamma_a.col(0);
       solution.gamma_p_ = gamma_a.col(1);
       solution.gamma_r_ = gamma_a.col(2);

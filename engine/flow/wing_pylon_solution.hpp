@@ -25,12 +25,14 @@
 //
 // Thread safety: immutable after construction; share it by const reference or shared_ptr.
 
+#include <optional>
 #include <span>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "engine/common/vector_types.hpp"
+#include "engine/flow/dense_lu.hpp"
 #include "engine/flow/horseshoe_vortex.hpp"
 #include "engine/flow/point_sources.hpp"
 #include "engine/flow/prandtl_glauert.hpp"
@@ -99,6 +101,13 @@ WingPylonProblem AssembleWingPylonProblem(const geometry::WingDescription& wing,
                                           std::span<const PointSourceSet* const> body_sources, double mach,
                                           const WingPylonOptions& options = {}, bool with_antisymmetric = true);
 
+/// How one lattice matrix was factored (DenseLu), for provenance and benchmarks.
+struct LatticeLuInfo {
+  LuPrecision precision = LuPrecision::kDouble;  ///< kMixed: float LU refined in double
+  int refinement_steps = 0;                      ///< corrections added (kMixed)
+  double rcond = 0.0;                            ///< reciprocal condition estimate (1-norm)
+};
+
 /// The solved wing-pylon lattice at one Mach number.
 class WingPylonSolution {
  public:
@@ -131,6 +140,9 @@ class WingPylonSolution {
   const Eigen::VectorXd& AntisymmetricCirculationPerUnitRollRate() const { return gamma_p_; }
   const Eigen::VectorXd& AntisymmetricCirculationPerUnitYawRate() const { return gamma_r_; }
   bool HasAntisymmetric() const { return gamma_beta_.size() == gamma0_.size(); }
+  /// How the symmetric and (when it was factored) the antisymmetric matrix were solved.
+  const LatticeLuInfo& SymmetricLu() const { return symmetric_lu_; }
+  const std::optional<LatticeLuInfo>& AntisymmetricLu() const { return antisymmetric_lu_; }
 
   /// The loading at an onset. A uniform part of the rotation's onset, (w / V) x r_c, acts as a
   /// change of alpha (its zeta component) and of sideslip (its eta component); its xi component
@@ -149,6 +161,8 @@ class WingPylonSolution {
   Vec3Batch external_velocity_I_;
   Eigen::VectorXd gamma0_, gamma1_, gamma_q_;
   Eigen::VectorXd gamma_beta_, gamma_p_, gamma_r_;
+  LatticeLuInfo symmetric_lu_;
+  std::optional<LatticeLuInfo> antisymmetric_lu_;
 };
 
 }  // namespace storesep::flow

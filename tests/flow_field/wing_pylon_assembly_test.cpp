@@ -15,7 +15,6 @@
 
 #include "engine/common/input_error.hpp"
 #include "engine/config/config_reader.hpp"
-#include "engine/flow/dense_lu.hpp"
 #include "engine/flow/wing_pylon_solution.hpp"
 
 namespace storesep::flow {
@@ -62,14 +61,6 @@ void ExpectSameProblemAndSolution(const geometry::WingDescription& wing,
   const double rhs_scale = MaxAbs(direct.rhs.per_unit_alpha);
   EXPECT_LT(MaxAbs(problem.rhs.alpha_independent - direct.rhs.alpha_independent), 1e-15 * rhs_scale) << label;
   EXPECT_EQ(problem.rhs.per_unit_alpha, direct.rhs.per_unit_alpha) << label;
-  // The solve below takes the mixed-precision path (float LU refined in double; DenseLu) on
-  // these matrices, so the comparison is of that path.
-  for (const Eigen::MatrixXd* matrix : {&problem.influence, &problem.influence_antisymmetric}) {
-    Eigen::MatrixXd kept = *matrix;
-    DenseLu lu(kept);
-    lu.Solve(problem.rhs.per_unit_alpha);
-    EXPECT_EQ(lu.Precision(), LuPrecision::kMixed) << label;
-  }
   // Circulations of the solve against a full-pivot factorisation of the direct system.
   const WingPylonSolution solution = WingPylonSolution::Solve(std::move(problem));
   const auto symmetric = direct.symmetric.fullPivLu();
@@ -77,6 +68,11 @@ void ExpectSameProblemAndSolution(const geometry::WingDescription& wing,
   const Eigen::VectorXd gamma0 = symmetric.solve(direct.rhs.alpha_independent);
   const Eigen::VectorXd gamma1 = symmetric.solve(direct.rhs.per_unit_alpha);
   const Eigen::VectorXd gamma_beta = antisymmetric.solve(direct.rhs.per_unit_sideslip);
+  // These are comparisons of the mixed-precision path (float LU refined in double; DenseLu).
+  EXPECT_EQ(solution.SymmetricLu().precision, LuPrecision::kMixed) << label;
+  ASSERT_TRUE(solution.AntisymmetricLu()) << label;
+  EXPECT_EQ(solution.AntisymmetricLu()->precision, LuPrecision::kMixed) << label;
+  EXPECT_GE(solution.SymmetricLu().refinement_steps, 1) << label;
   EXPECT_LT(MaxAbs(solution.AlphaIndependentCirculation() - gamma0), 1e-12 * MaxAbs(gamma1)) << label;
   EXPECT_LT(MaxAbs(solution.CirculationPerUnitAlpha() - gamma1), 1e-12 * MaxAbs(gamma1)) << label;
   ASSERT_TRUE(solution.HasAntisymmetric()) << label;
