@@ -200,7 +200,12 @@ Eigen::MatrixXd DenseLu::SolveColumns(const Eigen::MatrixXd& b) {
                   r.col(j).cwiseAbs().maxCoeff() <= tolerance * x.col(j).cwiseAbs().maxCoeff();
     }
     if (converged) {
-      refinement_steps_ = step;
+      // The test bounds the backward error only; one more correction from this residual brings
+      // the forward error down to the double LU's (the 3,072-vortex lattice's circulations:
+      // 1.0e-13 of their largest from Eigen's LU of the direct assembly at the test, 7.6e-15 after
+      // this step, 1.0e-14 with the double LU; wing_pylon_bench BM_DirectAssemblyAndSolve).
+      x += SolveFloat(r);
+      refinement_steps_ = step + 1;
       return x;
     }
     if (step >= options_.max_refinement_steps) break;

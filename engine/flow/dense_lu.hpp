@@ -12,12 +12,14 @@
 // solution is refined in double, x += LU_f^-1 (b - A x), with the residual on the double matrix
 // (classical iterative refinement: Higham, Accuracy and Stability of Numerical Algorithms, 2nd ed.,
 // ch. 12; LAPACK dsgesv). The stopping rule depends on the data only (never on timing or threads):
-// stop when every column's residual passes dsgesv's backward-error test
-// max|r| <= sqrt(n) max|x| ||A||_inf u (u = 2^-53), or give up after DenseLuOptions::max_refinement_steps. Refinement
+// once every column's residual passes dsgesv's backward-error test
+// max|r| <= sqrt(n) max|x| ||A||_inf u (u = 2^-53), add one more correction (for the forward
+// error) and stop, or give up after DenseLuOptions::max_refinement_steps. Refinement
 // converges only while cond(A) u_float is well below 1, so the double factorisation in place (the
-// matrix is then overwritten) is used instead when the float factors' reciprocal condition estimate
-// is below DenseLuOptions::min_float_rcond, or when the refinement does not converge. The float copy costs n^2 * 4
-// bytes while the DenseLu lives (38 MB at n = 3072).
+// matrix is then overwritten) is used instead when the float factors' reciprocal condition
+// estimate is below DenseLuOptions::min_float_rcond, or when the refinement does not converge.
+// The float copy costs n^2 * 4 bytes while the DenseLu lives (38 MB at n = 3072); it is factored
+// about twice as fast as the double matrix (0.62x the 3,072-vortex build and solve's time).
 //
 // Thread safety: a DenseLu is used by one thread (Solve may switch it to the double factors).
 // Different DenseLu objects may be used from different threads; with OpenBLAS their calls into it
@@ -41,9 +43,10 @@ struct DenseLuOptions {
   /// Refinement converges by a factor of about cond(A) u_float per step (u_float = 2^-24); below
   /// this reciprocal condition estimate of the float factors (cond above 1e6, a factor above 0.06
   /// per step at worst) the double factors are used. The 3,072-vortex lattice has 6.2e-6 (cond
-  /// 1.6e5) and converges in 2 steps.
+  /// 1.6e5) and passes the test after 2 steps (3 with the final one).
   double min_float_rcond = 1e-6;
-  /// Observed: 2 steps at cond 1.6e5 (about 1e-7 per step); 10 leaves room for a factor of 0.06.
+  /// Observed: 2 steps to the test at cond 1.6e5 (about 1e-7 per step); 10 leaves room for a
+  /// factor of 0.06.
   int max_refinement_steps = 10;
 };
 
@@ -63,7 +66,8 @@ class DenseLu {
 
   /// kMixed while the float factors serve the solves, kDouble after a fallback.
   LuPrecision Precision() const { return precision_; }
-  /// Refinement steps (corrections added) of the last solve in mixed precision; 0 in double.
+  /// Refinement steps (corrections added, the final one included) of the last solve in mixed
+  /// precision; 0 in double.
   int RefinementSteps() const { return refinement_steps_; }
 
  private:
