@@ -97,9 +97,9 @@ TEST(DenseLu, RefinesRightHandSidesBelowFloatRange) {
 }
 
 TEST(DenseLu, IllConditionedMatrixTakesTheDoubleFactors) {
-  // Hilbert matrix of order 8, 1-norm condition number 3.387e10 (Higham, Accuracy and Stability
-  // of Numerical Algorithms, 2nd ed., table 28.1: kappa_2 = 1.53e10): refinement from float
-  // factors (u_float cond >> 1) cannot converge.
+  // Hilbert matrix of order 8: condition numbers 3.387e10 in the 1-norm and 1.526e10 in the
+  // 2-norm (numpy.linalg.cond, independently of this code): refinement from float factors
+  // (u_float cond >> 1) cannot converge.
   const int n = 8;
   Eigen::MatrixXd hilbert(n, n);
   for (int i = 0; i < n; ++i) {
