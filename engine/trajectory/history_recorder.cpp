@@ -38,6 +38,12 @@ HistoryRecorder::HistoryRecorder(const StoreCase& store_case)
   }
 }
 
+void HistoryRecorder::Reserve(std::size_t output_count) {
+  const std::size_t n = std::min(output_count, kMaxReservedSamples);
+  history_.t_s.reserve(n);
+  for (Channel& channel : history_.channels) channel.values.reserve(n);
+}
+
 void HistoryRecorder::Record(double t_s, const dynamics::RigidBodyState& state, const AerodynamicLoads* loads,
                              const clearance::ClearanceSample& clearance) {
   const Mat3 R = state.q_AB.toRotationMatrix();

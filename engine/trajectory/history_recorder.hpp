@@ -25,6 +25,11 @@ class HistoryRecorder {
   /// `loads` may be null unless RecordsLoads().
   void Record(double t_s, const dynamics::RigidBodyState& state, const AerodynamicLoads* loads,
               const clearance::ClearanceSample& clearance);
+  /// Reserves the history for `output_count` samples (at most kMaxReservedSamples: a long grid
+  /// that a collision cuts short should not hold its whole length), so that filling the output
+  /// grid does not reallocate every channel as it grows.
+  void Reserve(std::size_t output_count);
+  static constexpr std::size_t kMaxReservedSamples = 4096;
   /// Hands the history over (the recorder is empty afterwards).
   TimeHistory Take() { return std::move(history_); }
   const TrajectoryMaxima& Maxima() const { return maxima_; }

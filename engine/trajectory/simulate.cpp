@@ -142,6 +142,7 @@ class TrajectoryIntegration {
         output_count_(static_cast<std::size_t>(std::floor(options_.end_time_s / options_.output_interval_s + 1e-9)) + 1),
         stroke_pending_(ejectors_.Count() > 0) {
     result_.end_of_stroke.feet.resize(ejectors_.Count());
+    recorder_.Reserve(output_count_);
   }
 
   TrajectoryResult Run() {

@@ -144,5 +144,52 @@ TEST(LoadEvaluation, AllocatesNothingOnceItsWorkspaceIsSized) {
   EXPECT_LT(g_allocations.load(), result.derivative_evaluations);
 }
 
+/// Allocations of one trajectory of `store_case` (after a first run has sized the workspace) and
+/// its load evaluations.
+struct AllocationCount {
+  long allocations = 0;
+  int evaluations = 0;
+};
+AllocationCount CountTrajectoryAllocations(const flow::AirframeFlow& airframe, const StoreCase& store_case) {
+  TrajectoryWorkspace workspace;
+  (void)SimulateTrajectory(airframe, store_case, workspace);
+  g_allocations = 0;
+  g_counting = true;
+  const TrajectoryResult result = SimulateTrajectory(airframe, store_case, workspace);
+  g_counting = false;
+  EXPECT_EQ(result.status, TrajectoryStatus::kReachedEndTime) << result.message;
+  return {g_allocations.load(), result.derivative_evaluations};
+}
+
+// Issue 17, "no allocation per load evaluation", over a whole trajectory with either field
+// evaluation and with the loads channels (their extra evaluations) on: a tighter tolerance makes
+// the integrator take more steps and evaluations on the same output grid, and the allocation count
+// must not grow with them. The history is reserved for its output grid, so its channels do not
+// reallocate as they fill either: what is left is a fixed number per trajectory.
+TEST(LoadEvaluation, ATrajectoryAllocatesTheSameWhateverItsEvaluationCount) {
+  const config::Configuration config = Parse(Bundled("single_sc_finned.json"));
+  flow::AirframeFlowOptions tabulated_options = assembly::AirframeFlowOptionsFor(config);
+  tabulated_options.field_evaluation = flow::FieldEvaluation::kTabulated;
+  tabulated_options.field_table.reach_time_s = config.trajectory.end_time_s;
+  const flow::AirframeFlow direct = flow::AirframeFlow::Build(config.airframe, assembly::AirframeFlowOptionsFor(config));
+  const flow::AirframeFlow tabulated = flow::AirframeFlow::WithFieldTable(direct, config.airframe, tabulated_options.field_table);
+  ASSERT_NE(tabulated.Table(), nullptr);
+  const StoreCase store_case = assembly::MakeStoreCase(config);
+  StoreCase tight = store_case;
+  tight.integration.relative_tolerance = 1e-10;
+  tight.integration.absolute_tolerance = 1e-12;
+  for (const flow::AirframeFlow* airframe : {&direct, &tabulated}) {
+    const AllocationCount reference = CountTrajectoryAllocations(*airframe, store_case);
+    const AllocationCount more = CountTrajectoryAllocations(*airframe, tight);
+    std::printf("[ measured ] %s: %ld allocations for %d load evaluations, %ld for %d\n",
+                airframe->Table() ? "tabulated" : "direct", reference.allocations, reference.evaluations,
+                more.allocations, more.evaluations);
+    ASSERT_GT(more.evaluations, reference.evaluations + 100);
+    EXPECT_EQ(more.allocations, reference.allocations) << (airframe->Table() ? "tabulated" : "direct");
+    // Per trajectory: the history's channels and times, the integrator, the clearance tracker.
+    EXPECT_LT(reference.allocations, 120) << (airframe->Table() ? "tabulated" : "direct");
+  }
+}
+
 }  // namespace
 }  // namespace storesep::trajectory
