@@ -5,12 +5,16 @@
 // (trajectory_bench BM_FinnedStoreLoadEvaluation).
 
 #include <filesystem>
+#include <map>
+#include <memory>
 
 #include <benchmark/benchmark.h>
 
+#include "engine/assembly/airframe_flow_options.hpp"
 #include "engine/assembly/store_case_assembly.hpp"
 #include "engine/clearance/clearance_tracker.hpp"
 #include "engine/config/config_reader.hpp"
+#include "engine/trajectory/simulate.hpp"
 #include "engine/trajectory/store_case.hpp"
 #include "engine/trajectory/trajectory_clearance.hpp"
 
@@ -36,6 +40,10 @@ class CountingSurface final : public clearance::ClearanceSurface {
   clearance::SurfacePoint Closest(const Vec3& p_A) const override {
     ++queries_;
     return surface_.Closest(p_A);
+  }
+  clearance::SurfacePoint ClosestWithin(const Vec3& p_A, double upper_bound_m) const override {
+    ++queries_;
+    return surface_.ClosestWithin(p_A, upper_bound_m);
   }
   const clearance::Aabb& Bounds() const override { return surface_.Bounds(); }
   long Queries() const { return queries_; }
@@ -100,6 +108,69 @@ void BM_ClearancePerIntegratorStep(benchmark::State& state) {
       benchmark::Counter(steps + 1, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ClearancePerIntegratorStep)->Unit(benchmark::kMillisecond);
+
+/// The case's clearance model with every component's queries counted (same surfaces, same store).
+struct CountingModel {
+  std::vector<const CountingSurface*> counters;
+  std::shared_ptr<const clearance::AirframeClearanceModel> model;
+};
+CountingModel MakeCountingModel(const clearance::AirframeClearanceModel& original) {
+  CountingModel counting;
+  std::vector<clearance::ClearanceComponent> components;
+  for (const auto& c : original.Components()) {
+    auto surface = std::make_unique<CountingSurface>(*c.surface);
+    counting.counters.push_back(surface.get());
+    components.push_back({c.name, c.kind, c.owner, std::move(surface)});
+  }
+  counting.model = std::make_shared<const clearance::AirframeClearanceModel>(
+      std::move(components), std::make_unique<const clearance::StoreSurface>(original.Store()),
+      original.CarryingComponents());
+  return counting;
+}
+
+/// The whole 1-s finned trajectory (tabulated 1: the field table, as field_table_bench) with
+/// clearance tracking (clearance 1) or without (0): the difference is the clearance's cost per
+/// trajectory. Counters: distance evaluations and nearest-point queries per trajectory, and the
+/// queries of the busiest components.
+void BM_FinnedTrajectoryClearance(benchmark::State& state) {
+  const auto& config = FinnedStore();
+  flow::AirframeFlowOptions options = assembly::AirframeFlowOptionsFor(config);
+  if (state.range(0) == 1) {
+    options.field_evaluation = flow::FieldEvaluation::kTabulated;
+    options.field_table.reach_time_s = config.trajectory.end_time_s;
+  }
+  static std::map<int, std::unique_ptr<const flow::AirframeFlow>> flows;
+  auto& airframe = flows[static_cast<int>(state.range(0))];
+  if (!airframe) airframe = std::make_unique<const flow::AirframeFlow>(flow::AirframeFlow::Build(config.airframe, options));
+  trajectory::StoreCase store_case = assembly::MakeStoreCase(config);
+  store_case.integration.record_loads = false;
+  const CountingModel counting = MakeCountingModel(*store_case.clearance_model);
+  if (state.range(1) == 0) store_case.clearance_model.reset();
+  trajectory::TrajectoryWorkspace workspace;
+  trajectory::TrajectoryResult result;
+  for (auto _ : state) {
+    result = trajectory::SimulateTrajectory(*airframe, store_case, workspace);
+    benchmark::DoNotOptimize(result.t_end_s);
+  }
+  if (state.range(1) == 1) {
+    store_case.clearance_model = counting.model;
+    result = trajectory::SimulateTrajectory(*airframe, store_case, workspace);
+    long queries = 0;
+    for (std::size_t c = 0; c < counting.counters.size(); ++c) {
+      queries += counting.counters[c]->Queries();
+      if (counting.counters[c]->Queries() > 0) {
+        state.counters["q_" + counting.model->Components()[c].name] = static_cast<double>(counting.counters[c]->Queries());
+      }
+    }
+    state.counters["closest_queries"] = static_cast<double>(queries);
+    state.counters["distance_evaluations"] = static_cast<double>(result.clearance.distance_evaluations);
+  }
+  state.counters["accepted_steps"] = result.accepted_steps;
+}
+BENCHMARK(BM_FinnedTrajectoryClearance)
+    ->ArgNames({"tabulated", "clearance"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
