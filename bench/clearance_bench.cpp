@@ -111,11 +111,14 @@ BENCHMARK(BM_ClearancePerIntegratorStep)->Unit(benchmark::kMillisecond);
 
 /// The case's clearance model with every component's queries counted (same surfaces, same store).
 struct CountingModel {
+  std::shared_ptr<const clearance::AirframeClearanceModel> original;  ///< owns the counted surfaces
   std::vector<const CountingSurface*> counters;
   std::shared_ptr<const clearance::AirframeClearanceModel> model;
 };
-CountingModel MakeCountingModel(const clearance::AirframeClearanceModel& original) {
+CountingModel MakeCountingModel(std::shared_ptr<const clearance::AirframeClearanceModel> model) {
   CountingModel counting;
+  counting.original = std::move(model);
+  const clearance::AirframeClearanceModel& original = *counting.original;
   std::vector<clearance::ClearanceComponent> components;
   for (const auto& c : original.Components()) {
     auto surface = std::make_unique<CountingSurface>(*c.surface);
@@ -144,7 +147,7 @@ void BM_FinnedTrajectoryClearance(benchmark::State& state) {
   if (!airframe) airframe = std::make_unique<const flow::AirframeFlow>(flow::AirframeFlow::Build(config.airframe, options));
   trajectory::StoreCase store_case = assembly::MakeStoreCase(config);
   store_case.integration.record_loads = false;
-  const CountingModel counting = MakeCountingModel(*store_case.clearance_model);
+  const CountingModel counting = MakeCountingModel(store_case.clearance_model);
   if (state.range(1) == 0) store_case.clearance_model.reset();
   trajectory::TrajectoryWorkspace workspace;
   trajectory::TrajectoryResult result;

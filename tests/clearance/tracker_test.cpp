@@ -2,6 +2,7 @@
 // 1e-6 m whatever the step; contact is located in time; the stroke exclusion holds.
 
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include <Eigen/Geometry>
@@ -232,6 +233,102 @@ TEST(ClearanceTracker, TheCarriageGapOfTheFinsIsNoMissDistance) {
   ASSERT_TRUE(tracker.Minima()[0].evaluated);
   EXPECT_NEAR(tracker.Minima()[0].t_s, 0.2, 1e-12);
   EXPECT_NEAR(tracker.Minima()[0].distance_m, 0.7 - 0.385, 1e-6);
+}
+
+/// A sheet through the origin tilted 45 degrees about the y axis (unit normal (1, 0, -1)/sqrt 2),
+/// 100 m across: its box holds the store wherever it goes below, so the box bound tells nothing.
+TriangleMesh SlopeSheet() {
+  TriangleMesh mesh;
+  const double h = 50.0;
+  mesh.vertices_A = {{-h, -h, -h}, {h, -h, h}, {h, h, h}, {-h, h, -h}};
+  mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  mesh.closed = false;
+  return mesh;
+}
+
+TEST(ClearanceTracker, ARecedingComponentIsEvaluatedAFewTimesNotEveryStep) {
+  // A sphere leaving the slope along its normal at 2 m/s (and drifting along it), 200 steps of
+  // 5 ms: the distance grows from 0.2 m to 2.2 m, its minimum is at the start. Each evaluation's
+  // distance less the travel since bounds the later distances (the store's points move at most
+  // 2.2 m/s), so only a geometric sequence of steps need an evaluation: the bound doubles its lead
+  // over the minimum each time. Evaluating at every step (the box bound alone) costs >= 200.
+  std::vector<ClearanceComponent> components;
+  components.push_back({"slope", ComponentKind::kWing, "slope", std::make_unique<TriangleMeshSurface>(SlopeSheet())});
+  const AirframeClearanceModel model(std::move(components),
+                                     std::make_unique<StoreSurface>(testing::SphereProfile(kRadius), kRadius,
+                                                                    std::nullopt, 0.0),
+                                     {});
+  const Vec3 normal = Vec3(1.0, 0.0, -1.0).normalized();
+  const Vec3 along = Vec3(1.0, 0.0, 1.0).normalized();
+  const auto motion = [&](double t) {
+    StorePose pose;
+    pose.v_AO_A = 2.0 * normal + 0.9 * along;
+    pose.p_AO_A = (kRadius + 0.2) * normal + t * pose.v_AO_A;
+    return pose;
+  };
+  ClearanceTracker tracker(model, {}, Vec3::Zero(), Vec3::UnitZ());
+  tracker.SetStrokeEnded(0.0);
+  ASSERT_FALSE(tracker.Start(0.0, motion(0.0)));
+  const double step = 0.005;
+  for (int k = 0; k < 200; ++k) {
+    ASSERT_FALSE(tracker.Step(k * step, (k + 1) * step, motion));
+    // The nearest component at an output time inside the step is still its exact distance.
+    const double t = (k + 0.5) * step;
+    const ClearanceSample sample = tracker.Sample(t, motion(t));
+    EXPECT_EQ(sample.nearest_component, 0);
+    EXPECT_NEAR(sample.miss_distance_m, 0.2 + 2.0 * t, 1e-9) << "t " << t;
+  }
+  const ComponentMinimum& m = tracker.Minima()[0];
+  EXPECT_NEAR(m.distance_m, 0.2, 1e-9);
+  EXPECT_EQ(m.t_s, 0.0);
+  // Start, then the steps where the bound ran out; plus one exact distance per sample.
+  EXPECT_LT(tracker.DistanceEvaluations(), 200 + 40);
+}
+
+TEST(ClearanceTracker, CarriedBoundsKeepTheMinimaOfATumblingFinnedStoreExact) {
+  // The finned store tumbling past a box and the slope: every component's minimum must be the
+  // lowest of the distances sampled every 0.1 ms along the motion (an independent reference that
+  // evaluates every component at every sample): at least as low, and above it by no more than the
+  // samples can miss (6 m/s times half the 0.1 ms spacing at a kink).
+  std::vector<ClearanceComponent> components;
+  components.push_back({"slope", ComponentKind::kWing, "slope", std::make_unique<TriangleMeshSurface>(SlopeSheet())});
+  components.push_back({"box", ComponentKind::kPylon, "box",
+                        std::make_unique<TriangleMeshSurface>(testing::BoxMesh(Vec3(-0.4, -0.3, -0.9), Vec3(0.4, 0.3, -0.6)))});
+  geometry::EmpennageDescription fins;
+  fins.layout = geometry::EmpennageLayout::kCruciform;
+  fins.semispan_m = 0.38;
+  fins.body_radius_m = 0.19;
+  fins.station_aft_of_nose_m = 2.2;
+  fins.planform = {0.23, 0.15, 0.5};
+  const AirframeClearanceModel model(
+      std::move(components),
+      std::make_unique<StoreSurface>(testing::OgiveCylinderProfile(0.19, 0.76, 2.44), 1.22, std::optional(fins), 0.01),
+      {});
+  // Passing under the box while falling and tumbling; its moment center comes closest to the
+  // slope at t = 0.75 (x - z = -2.6 + 3 t - 2 t^2).
+  const Vec3 axis = Vec3(0.2, 1.0, 0.3).normalized();
+  const auto motion = [&](double t) {
+    StorePose pose;
+    pose.p_AO_A = Vec3(-2.6 + 6.0 * t - 4.0 * t * t, 0.1, 3.0 * t - 2.0 * t * t);
+    pose.v_AO_A = Vec3(6.0 - 8.0 * t, 0.0, 3.0 - 4.0 * t);
+    pose.R_AB = Eigen::AngleAxisd(1.2 * t, axis).toRotationMatrix();
+    pose.w_AB_B = 1.2 * axis;
+    return pose;
+  };
+  ClearanceTracker tracker(model, {}, Vec3::Zero(), Vec3::UnitZ());
+  tracker.SetStrokeEnded(0.0);
+  ASSERT_FALSE(tracker.Start(0.0, motion(0.0)));
+  for (int k = 0; k < 100; ++k) ASSERT_FALSE(tracker.Step(k * 0.01, (k + 1) * 0.01, motion));
+  for (std::size_t c = 0; c < 2; ++c) {
+    double sampled = std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= 10000; ++i) {
+      sampled = std::min(sampled, model.Store().DistanceTo(*model.Components()[c].surface, motion(1e-4 * i)).signed_distance_m);
+    }
+    const ComponentMinimum& m = tracker.Minima()[c];
+    ASSERT_TRUE(m.evaluated);
+    EXPECT_LE(m.distance_m, sampled + 1e-9) << model.Components()[c].name;
+    EXPECT_GT(m.distance_m, sampled - 1e-3) << model.Components()[c].name;
+  }
 }
 
 }  // namespace
