@@ -1,6 +1,7 @@
 #include "engine/clearance/clearance_tracker.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include <boost/container/small_vector.hpp>
@@ -12,6 +13,14 @@ namespace {
 constexpr int kTimeBrentBits = 30;
 constexpr std::uintmax_t kTimeBrentIterations = 60;
 constexpr int kContactBisections = 50;
+// A carried bound starts from an evaluated distance less this: the evaluation is exact to about
+// 1e-7 m (its Brent tolerances), and the slack also covers the pose at a step's start differing
+// in rounding from the previous step's end and a near tie between two local minima along the
+// store (the distance search refines around one of them), so that a skipped evaluation could
+// never have recorded a new minimum.
+constexpr double kCarriedBoundSlack_m = 1e-3;
+
+double BoundFromEvaluated(double distance_m) { return distance_m - kCarriedBoundSlack_m - 1e-9 * std::abs(distance_m); }
 
 }  // namespace
 
@@ -23,7 +32,9 @@ ClearanceTracker::ClearanceTracker(const AirframeClearanceModel& model, const Cl
       ejector_direction_A_(ejector_direction_A.normalized()),
       minima_(model.Components().size()),
       last_(model.Components().size()),
-      last_fins_(model.Components().size()) {}
+      last_fins_(model.Components().size()),
+      bounds_(model.Components().size()),
+      bounds_fins_(model.Components().size()) {}
 
 bool ClearanceTracker::IsCarrying(std::size_t component) const {
   const auto& carrying = model_.CarryingComponents();
@@ -64,10 +75,14 @@ std::optional<Contact> ClearanceTracker::Start(double t_s, const StorePose& pose
   for (std::size_t c = 0; c < minima_.size(); ++c) {
     last_[c].valid = false;
     last_fins_[c].valid = false;
+    bounds_[c] = {};
+    bounds_fins_[c] = {};
     if (!Counts(c, t_s, pose)) {
       if (model_.Store().Fins().empty()) continue;
       const StoreSurfaceDistance fins = Distance(c, pose, StoreParts::kFinsOnly);
       last_fins_[c] = {true, t_s, fins.signed_distance_m, fins.rate_mps};
+      const double bound = BoundFromEvaluated(fins.signed_distance_m);
+      bounds_fins_[c] = {t_s, t_s, 0.0, bound, bound};
       if (fins.signed_distance_m <= options_.contact_margin_m) {
         Offer(c, t_s, fins);
         if (!contact) contact = Contact{c, t_s, fins.p_A_on_store};
@@ -78,6 +93,8 @@ std::optional<Contact> ClearanceTracker::Start(double t_s, const StorePose& pose
     const StoreSurfaceDistance d = Distance(c, pose);
     Offer(c, t_s, d);
     last_[c] = {true, t_s, d.signed_distance_m, d.rate_mps};
+    const double bound = BoundFromEvaluated(d.signed_distance_m);
+    bounds_[c] = {t_s, t_s, 0.0, bound, bound};
     if (d.signed_distance_m <= options_.contact_margin_m && !contact) contact = Contact{c, t_s, d.p_A_on_store};
   }
   return contact;
@@ -115,9 +132,10 @@ std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const Po
       std::optional<Contact> strike;
       if (model_.Store().Fins().empty()) {
         last_fins_[c].valid = false;
+        bounds_fins_[c] = {};
       } else {
         strike = ScanInterval(c, t0_s, t_start, pose_at, pose_at(t_start), travel_bound_m, StoreParts::kFinsOnly, margin,
-                              last_fins_[c], nullptr);
+                              last_fins_[c], bounds_fins_[c], nullptr);
       }
       if (strike) {
         found.push_back({c, strike->t_s, Distance(c, pose_at(strike->t_s), StoreParts::kFinsOnly)});
@@ -126,15 +144,15 @@ std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const Po
     }
     if (!counts_at_end) {
       last_[c].valid = false;
+      bounds_[c] = {};
       continue;
     }
     LatchTravel(c, t_start);
-    // A component that was not closing at the step's start and that no store point can reach
-    // within the step closer than its recorded minimum or the contact margin needs no exact
-    // distance this step.
+    // A component that no store point can reach within the step closer than its recorded
+    // minimum or the contact margin needs no exact distance this step.
     const std::optional<Contact> contact =
         ScanInterval(c, t_start, t1_s, pose_at, pose1, travel_bound_m, StoreParts::kBodyAndFins,
-                     std::max(minima_[c].distance_m, margin), last_[c], &found);
+                     std::max(minima_[c].distance_m, margin), last_[c], bounds_[c], &found);
     if (contact && (!earliest || contact->t_s < earliest->t_s)) earliest = contact;
   }
   const double t_last = earliest ? earliest->t_s : t1_s;
@@ -154,16 +172,21 @@ std::optional<Contact> ClearanceTracker::Step(double t0_s, double t1_s, const Po
 std::optional<Contact> ClearanceTracker::ScanInterval(std::size_t component, double t0_s, double t1_s,
                                                       const PoseAt& pose_at, const StorePose& pose1,
                                                       double travel_bound_m, StoreParts parts, double skip_above_m,
-                                                      LastEvaluation& last, FoundInStep* found) {
+                                                      LastEvaluation& last, CarriedBound& bound, FoundInStep* found) {
   LastEvaluation previous = last;
   last.valid = false;
   const double margin = options_.contact_margin_m;
   const bool same_start = previous.valid && previous.t_s == t0_s;
   const bool closing = same_start && previous.rate_mps < 0.0;
-  // Its lower bound at the interval's end, less the farthest any store point moves in the step.
-  const double bound =
-      model_.Store().LowerBound(model_.Components()[component].surface->Bounds(), pose1, parts) - travel_bound_m;
-  if (!closing && bound > skip_above_m) return std::nullopt;
+  // Its lower bound at the interval's end from the bounding spheres and the component's box; the
+  // carried one at its start.
+  const double box_bound = model_.Store().LowerBound(model_.Components()[component].surface->Bounds(), pose1, parts);
+  const double carried = bound.t1_s == t0_s ? bound.at_end_m : -std::numeric_limits<double>::infinity();
+  bound = {t0_s, t1_s, travel_bound_m, carried, std::max(box_bound, carried - travel_bound_m)};
+  if (!closing && box_bound - travel_bound_m > skip_above_m) return std::nullopt;
+  // Closing or not, a component the bounds keep above the minimum and the margin throughout the
+  // interval cannot record anything in it.
+  if (bound.Throughout() > skip_above_m) return std::nullopt;
 
   const auto record = [&](double t_s, const StoreSurfaceDistance& d) {
     if (found) found->push_back({component, t_s, d});
@@ -171,6 +194,7 @@ std::optional<Contact> ClearanceTracker::ScanInterval(std::size_t component, dou
   const StoreSurfaceDistance d1 = Distance(component, pose1, parts);
   double t_low = t1_s, d_low = d1.signed_distance_m;
   record(t1_s, d1);
+  bound.AddAtEnd(BoundFromEvaluated(d1.signed_distance_m));
   if (!same_start) {
     // Not evaluated at the start (skipped, or only counting from there): its rate there tells
     // whether the minimum may be inside.
@@ -231,11 +255,15 @@ std::optional<Contact> ClearanceTracker::LocateContact(std::size_t component, do
   return Contact{component, hi, (at_hi ? *at_hi : Distance(component, pose_at(hi), parts)).p_A_on_store};
 }
 
-ClearanceSample ClearanceTracker::Sample(double t_s, const StorePose& pose) const {
+ClearanceSample ClearanceTracker::Sample(double t_s, const StorePose& pose) {
   const auto& components = model_.Components();
   boost::container::small_vector<std::pair<double, std::size_t>, 16> order;
   for (std::size_t c = 0; c < components.size(); ++c) {
-    if (Counts(c, t_s, pose)) order.push_back({model_.Store().LowerBound(components[c].surface->Bounds(), pose), c});
+    if (!Counts(c, t_s, pose)) continue;
+    double bound = model_.Store().LowerBound(components[c].surface->Bounds(), pose);
+    // Inside the last step the carried bound holds too.
+    if (bounds_[c].Holds(t_s)) bound = std::max(bound, bounds_[c].Throughout());
+    order.push_back({bound, c});
   }
   std::sort(order.begin(), order.end());
   ClearanceSample sample;
@@ -243,6 +271,7 @@ ClearanceSample ClearanceTracker::Sample(double t_s, const StorePose& pose) cons
   for (const auto& [bound, c] : order) {
     if (bound >= best) break;
     const double d = Distance(c, pose).signed_distance_m;
+    if (bounds_[c].Holds(t_s)) bounds_[c].AddWithin(BoundFromEvaluated(d));
     if (d < best) {
       best = d;
       sample = {d, static_cast<int>(c)};

@@ -59,8 +59,9 @@ class ClearanceTracker {
   /// After each accepted integrator step [t0_s, t1_s]; `pose_at` must be valid on it (the dense
   /// output). Returns the earliest contact inside the step, if any.
   std::optional<Contact> Step(double t0_s, double t1_s, const PoseAt& pose_at);
-  /// The nearest counting component at t_s (output times).
-  ClearanceSample Sample(double t_s, const StorePose& pose) const;
+  /// The nearest counting component at t_s (output times). Its exact distance also tightens the
+  /// component's carried bound when t_s lies in the last step (fewer evaluations later).
+  ClearanceSample Sample(double t_s, const StorePose& pose);
 
   const std::vector<ComponentMinimum>& Minima() const { return minima_; }
   /// Index of the component with the smallest minimum, or -1 if none was evaluated.
@@ -76,6 +77,28 @@ class ClearanceTracker {
     double distance_m = 0.0;
     double rate_mps = 0.0;
   };
+  /// A lower bound on one component's distance, carried from step to step: the distance between
+  /// two rigid sets changes no faster than the fastest store point moves relative to the
+  /// airframe, so an exact distance less each step's travel bound stays a bound. A component
+  /// whose bound stays above its recorded minimum and the margin needs no evaluation.
+  struct CarriedBound {
+    double t0_s = std::numeric_limits<double>::quiet_NaN();  ///< the last interval scanned
+    double t1_s = std::numeric_limits<double>::quiet_NaN();
+    /// No store point moves farther than this between two times of the interval (Step's bound).
+    double travel_m = std::numeric_limits<double>::infinity();
+    double within_m = -std::numeric_limits<double>::infinity();  ///< bounds the distance at some time in it
+    double at_end_m = -std::numeric_limits<double>::infinity();  ///< bounds the distance at t1_s
+    bool Holds(double t_s) const { return t_s >= t0_s && t_s <= t1_s; }  // false for NaN ends
+    /// Bounds the distance throughout [t0_s, t1_s].
+    double Throughout() const { return std::max(within_m, at_end_m) - travel_m; }
+    /// A bound on the distance at t1_s, or at another time in the interval.
+    void AddAtEnd(double bound_m) { at_end_m = std::max(at_end_m, bound_m); }
+    void AddWithin(double bound_m) {
+      within_m = std::max(within_m, bound_m);
+      at_end_m = std::max(at_end_m, bound_m - travel_m);
+    }
+  };
+
   bool IsCarrying(std::size_t component) const;
   /// For kTravel: a carrying component counting at t_s means the travel was reached by then.
   void LatchTravel(std::size_t component, double t_s);
@@ -101,9 +124,13 @@ class ClearanceTracker {
   /// every distance found goes there (candidate minima). Without, it is a carrying component's
   /// fin watch during the stroke exclusion: only a contact matters. `last` is this scan's record
   /// of the component's latest evaluation, updated.
+  /// Also skipped, closing or not, when `bound` (the component's CarriedBound at t0_s, or the
+  /// box bound at t1_s, less `travel_bound_m`) exceeds `skip_above_m`; `bound` is updated to
+  /// [t0_s, t1_s].
   std::optional<Contact> ScanInterval(std::size_t component, double t0_s, double t1_s, const PoseAt& pose_at,
                                       const StorePose& pose1, double travel_bound_m, StoreParts parts,
-                                      double skip_above_m, LastEvaluation& last, FoundInStep* found);
+                                      double skip_above_m, LastEvaluation& last, CarriedBound& bound,
+                                      FoundInStep* found);
 
   const AirframeClearanceModel& model_;
   ClearanceOptions options_;
@@ -116,6 +143,8 @@ class ClearanceTracker {
   std::vector<ComponentMinimum> minima_;
   std::vector<LastEvaluation> last_;
   std::vector<LastEvaluation> last_fins_;  ///< the fin watch's, per component
+  std::vector<CarriedBound> bounds_;       ///< of the counting distance (body and fins), per component
+  std::vector<CarriedBound> bounds_fins_;  ///< the fin watch's, per component
   mutable long evaluations_ = 0;
 };
 
