@@ -124,18 +124,12 @@ bool TriangleMeshSurface::Search(const Vec3& p_A, double prune_d2, Nearest& near
   double best_d2 = prune_d2;
   Vec3 best_point = Vec3::Zero();
   int best_triangle = -1, best_feature = 0;
-  // Each entry carries its box's squared distance, computed once when its parent ordered it.
-  struct Entry {
-    int node;
-    double box_d2;
-  };
-  Entry stack[64];
+  int stack[64];
   int top = 0;
-  stack[top++] = {0, nodes_.front().box.SquaredDistanceTo(p_A)};
+  stack[top++] = 0;
   while (top > 0) {
-    const Entry entry = stack[--top];
-    if (entry.box_d2 >= best_d2) continue;
-    const Node& node = nodes_[entry.node];
+    const Node& node = nodes_[stack[--top]];
+    if (node.box.SquaredDistanceTo(p_A) >= best_d2) continue;
     if (node.count > 0) {
       for (int i = node.first; i < node.first + node.count; ++i) {
         const auto& t = mesh_.triangles[order_[i]];
@@ -154,11 +148,11 @@ bool TriangleMeshSurface::Search(const Vec3& p_A, double prune_d2, Nearest& near
     const int left = node.first, right = node.right;
     const double dl = nodes_[left].box.SquaredDistanceTo(p_A), dr = nodes_[right].box.SquaredDistanceTo(p_A);
     if (dl < dr) {
-      if (dr < best_d2) stack[top++] = {right, dr};
-      stack[top++] = {left, dl};
+      if (dr < best_d2) stack[top++] = right;
+      stack[top++] = left;
     } else {
-      if (dl < best_d2) stack[top++] = {left, dl};
-      stack[top++] = {right, dr};
+      if (dl < best_d2) stack[top++] = left;
+      stack[top++] = right;
     }
   }
   if (best_triangle < 0) return false;
