@@ -31,8 +31,9 @@ struct Aabb {
     min_A = min_A.cwiseMin(box.min_A);
     max_A = max_A.cwiseMax(box.max_A);
   }
-  /// Squared distance from p_A to the box (0 inside).
-  double SquaredDistanceTo(const Vec3& p_A) const {
+  /// Squared distance from p_A to the box (0 inside). Always inlined: the BVH search calls it
+  /// three times per node, and GCC's out-of-line copy cost about a quarter of a mesh query.
+  [[gnu::always_inline]] double SquaredDistanceTo(const Vec3& p_A) const {
     const Vec3 excess = (min_A - p_A).cwiseMax(p_A - max_A).cwiseMax(0.0);
     return excess.squaredNorm();
   }
