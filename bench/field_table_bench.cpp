@@ -1,7 +1,8 @@
 // The tabulated AirframeFlow (engine/flow/field_table.hpp) on the reference 1-s finned trajectory
-// of configs/single_sc_finned.json: the trajectory with the direct field (argument tabulated 0)
-// and with the table (1), both with clearance tracking and without the flow, table and
-// clearance-model builds, which are measured on their own (BM_FieldTableBuild: the table alone,
+// of configs/single_sc_finned.json: the trajectory with the direct field (argument tabulated 0),
+// with the table and its pylon-free table (1, the default) and without the latter (2,
+// FieldTableOptions::pylon_free_table false), all with clearance tracking and without the flow, table and
+// clearance-model builds, which are measured on their own (BM_FieldTableBuild: the tables alone,
 // on a built flow); loads 1 records the loads channels (one load evaluation per output time, as
 // `storesep run`), 0 does not. rejected_steps is (derivative evaluations - 6 accepted steps) / 6,
 // rounded: dopri5 spends 6 new evaluations per attempt (FSAL), plus one per (re)start.
@@ -28,19 +29,22 @@ const config::Configuration& FinnedStore() {
   return config;
 }
 
-flow::AirframeFlowOptions Options(bool tabulated) {
+// mode 0: direct; 1: tabulated (with the pylon-free table, the default); 2: tabulated without it
+// (FieldTableOptions::pylon_free_table false: the refused cells' points evaluated directly).
+flow::AirframeFlowOptions Options(int mode) {
   const auto& config = FinnedStore();
   flow::AirframeFlowOptions options = assembly::AirframeFlowOptionsFor(config);
-  if (tabulated) {
+  if (mode != 0) {
     options.field_evaluation = flow::FieldEvaluation::kTabulated;
     options.field_table.reach_time_s = config.trajectory.end_time_s;
+    options.field_table.pylon_free_table = mode == 1;
   }
   return options;
 }
 
 void BM_FinnedTrajectoryByFieldEvaluation(benchmark::State& state) {
   const auto& config = FinnedStore();
-  const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, Options(state.range(0) == 1));
+  const flow::AirframeFlow airframe = flow::AirframeFlow::Build(config.airframe, Options(static_cast<int>(state.range(0))));
   trajectory::StoreCase store_case = assembly::MakeStoreCase(config);
   store_case.integration.record_loads = state.range(1) != 0;
   trajectory::TrajectoryWorkspace workspace;
@@ -60,12 +64,12 @@ void BM_FinnedTrajectoryByFieldEvaluation(benchmark::State& state) {
 }
 BENCHMARK(BM_FinnedTrajectoryByFieldEvaluation)
     ->ArgNames({"tabulated", "loads"})
-    ->ArgsProduct({{0, 1}, {1, 0}})
+    ->ArgsProduct({{0, 1, 2}, {1, 0}})
     ->Unit(benchmark::kMillisecond);
 
 void BM_FieldTableVelocity(benchmark::State& state) {
   const auto& config = FinnedStore();
-  const flow::AirframeFlow tabulated = flow::AirframeFlow::Build(config.airframe, Options(true));
+  const flow::AirframeFlow tabulated = flow::AirframeFlow::Build(config.airframe, Options(1));
   const flow::FieldTableLayout& layout = tabulated.Table()->Layout();
   // 59 points spread over the store's length and a fin span around its axis, below the fine
   // grid's top (drop 0) or in the middle of the coarse grid below the fine one (drop 1).
@@ -96,15 +100,19 @@ BENCHMARK(BM_FieldTableVelocity)->ArgName("drop")->Arg(0)->Arg(1)->Unit(benchmar
 
 void BM_FieldTableBuild(benchmark::State& state) {
   const auto& config = FinnedStore();
-  const flow::AirframeFlowOptions options = Options(true);
-  const flow::AirframeFlow direct = flow::AirframeFlow::Build(config.airframe, Options(false));
-  std::size_t nodes = 0;
+  const flow::AirframeFlowOptions options = Options(1);
+  const flow::AirframeFlow direct = flow::AirframeFlow::Build(config.airframe, Options(0));
+  flow::FieldTableStats stats, pylon_free;
   for (auto _ : state) {
     const flow::AirframeFlow tabulated = flow::AirframeFlow::WithFieldTable(direct, config.airframe, options.field_table);
-    nodes = tabulated.Table()->Stats().nodes;
-    benchmark::DoNotOptimize(nodes);
+    stats = tabulated.Table()->Stats();
+    pylon_free = tabulated.PylonFreeTable() ? tabulated.PylonFreeTable()->Stats() : flow::FieldTableStats{};
+    benchmark::DoNotOptimize(stats.nodes);
   }
-  state.counters["nodes"] = static_cast<double>(nodes);
+  state.counters["nodes"] = static_cast<double>(stats.nodes);
+  state.counters["rejected_cells"] = static_cast<double>(stats.rejected_cells);
+  state.counters["pylon_free_nodes"] = static_cast<double>(pylon_free.nodes);
+  state.counters["pylon_free_rejected_cells"] = static_cast<double>(pylon_free.rejected_cells);
 }
 BENCHMARK(BM_FieldTableBuild)->Unit(benchmark::kMillisecond)->Iterations(3);
 

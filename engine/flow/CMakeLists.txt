@@ -22,6 +22,7 @@ add_library(storesep_flow
   dense_lu.cpp
   wing_pylon_loads.cpp
   wing_pylon_field.cpp
+  wing_pylon_split.cpp
   peak_local_mach.cpp
 )
 add_library(storesep::flow ALIAS storesep_flow)

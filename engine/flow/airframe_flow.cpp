@@ -163,11 +163,21 @@ AirframeFlow AirframeFlow::Build(const geometry::AirframeDescription& airframe, 
 AirframeFlow AirframeFlow::WithFieldTable(AirframeFlow flow, const geometry::AirframeDescription& airframe,
                                           const FieldTableOptions& table) {
   flow.table_.reset();
+  flow.pylon_free_table_.reset();
+  flow.split_ = WingPylonSplit();
   Vec3Batch p_I;
   const AirframeFlow& direct = flow;
   flow.table_ = std::make_shared<const FieldTable>(FieldTable::Build(
       FieldTableLayoutFor(airframe, flow.options_.released_store, table),
       [&](const Vec3Batch& p_A, Vec3Batch& u_A) { direct.DirectInto(p_A, u_A, p_I); }));
+  if (table.pylon_free_table) {
+    flow.split_ = WingPylonSplit(flow.wing_pylon_);
+    if (flow.split_.PylonHorseshoes() > 0 || flow.wing_pylon_.HasPylonThickness()) {
+      flow.pylon_free_table_ = std::make_shared<const FieldTable>(FieldTable::Build(
+          PylonFreeLayoutFor(airframe, flow.options_.released_store, table),
+          [&](const Vec3Batch& p_A, Vec3Batch& u_A) { direct.WithoutPylonsInto(p_A, u_A, p_I); }));
+    }
+  }
   flow.options_.field_evaluation = FieldEvaluation::kTabulated;
   flow.options_.field_table = table;
   return flow;
@@ -216,6 +226,74 @@ void AirframeFlow::DirectInto(const Vec3Batch& p_A, Vec3Batch& u_A, Vec3Batch& p
   stretch_.PerturbationToCompressibleInPlace(u_A);
 }
 
+void AirframeFlow::WithoutPylonsInto(const Vec3Batch& p_A, Vec3Batch& u_A, Vec3Batch& p_I) const {
+  stretch_.ToIncompressible(p_A, p_I);
+  u_A.x.setZero();
+  u_A.y.setZero();
+  u_A.z.setZero();
+  for (FlowComponent component : kAllFlowComponents) {
+    if (component == FlowComponent::kPylonThickness) continue;
+    if (component == FlowComponent::kWingVortices) {
+      split_.AddWingVortexVelocity(p_I, u_A);
+    } else {
+      AddIncompressible(component, p_I, u_A);
+    }
+  }
+  stretch_.PerturbationToCompressibleInPlace(u_A);
+}
+
+void AirframeFlow::PylonsInto(const Vec3Batch& p_A, Vec3Batch& u_A, Vec3Batch& p_I) const {
+  stretch_.ToIncompressible(p_A, p_I);
+  u_A.x.setZero();
+  u_A.y.setZero();
+  u_A.z.setZero();
+  split_.AddPylonVortexVelocity(p_I, u_A);
+  wing_pylon_.AddPylonThicknessVelocity(p_I, u_A);
+  stretch_.PerturbationToCompressibleInPlace(u_A);
+}
+
+void AirframeFlow::MissedByPylonFreeTable(Workspace::DirectBatch& batch, Eigen::Index missed, Workspace& workspace) const {
+  const Eigen::Index padded = batch.p_A.size();
+  if (workspace.pylon_free_missed.size() < padded) {
+    workspace.pylon_free_missed.resize(padded);
+    workspace.pylon_free_direct_weight.resize(padded);
+  }
+  if (workspace.pylon_free_share.size() != padded) workspace.pylon_free_share.resize(padded);
+  if (batch.pylons_u_A.size() != padded) batch.pylons_u_A = Vec3Batch(padded);
+  // u = T'(p) + (1 - r') u_pylons(p) + r' u_direct(p): the pylon-free table's part T' (its weight
+  // included) and the share r' it leaves, which goes to the whole direct field.
+  const Eigen::Index left =
+      pylon_free_table_->Interpolate(batch.p_A, batch.u_A, workspace.pylon_free_missed, workspace.pylon_free_direct_weight);
+  PylonsInto(batch.p_A, batch.pylons_u_A, batch.p_I);
+  workspace.pylon_free_share.setZero();
+  Eigen::Index real = 0;  // the padding copies need no direct evaluation
+  for (Eigen::Index k = 0; k < left; ++k) {
+    const Eigen::Index i = workspace.pylon_free_missed(k);
+    if (i >= missed) continue;
+    workspace.pylon_free_share(i) = workspace.pylon_free_direct_weight(k);
+    workspace.pylon_free_missed(real++) = static_cast<int>(i);
+  }
+  const Eigen::ArrayXd& share = workspace.pylon_free_share;
+  batch.u_A.x += (1.0 - share) * batch.pylons_u_A.x;
+  batch.u_A.y += (1.0 - share) * batch.pylons_u_A.y;
+  batch.u_A.z += (1.0 - share) * batch.pylons_u_A.z;
+  if (real == 0) return;
+  const Eigen::Index padded_left = (real + 7) / 8 * 8;
+  const auto slot = static_cast<std::size_t>(padded_left / 8);
+  if (workspace.pylon_free_direct.size() <= slot) workspace.pylon_free_direct.resize(slot + 1);
+  Workspace::DirectBatch& full = workspace.pylon_free_direct[slot];
+  if (full.p_A.size() != padded_left) {
+    full.p_A = Vec3Batch(padded_left);
+    full.u_A = Vec3Batch(padded_left);
+  }
+  for (Eigen::Index k = 0; k < padded_left; ++k) full.p_A.Set(k, batch.p_A(workspace.pylon_free_missed(k < real ? k : 0)));
+  DirectInto(full.p_A, full.u_A, full.p_I);
+  for (Eigen::Index k = 0; k < real; ++k) {
+    const Eigen::Index i = workspace.pylon_free_missed(k);
+    batch.u_A.Set(i, batch.u_A(i) + share(i) * full.u_A(k));
+  }
+}
+
 void AirframeFlow::DirectVelocity(const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& workspace) const {
   DirectInto(p_A, u_A, workspace.p_I);
 }
@@ -239,7 +317,11 @@ void AirframeFlow::Velocity(const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& wor
     batch.u_A = Vec3Batch(padded);
   }
   for (Eigen::Index k = 0; k < padded; ++k) batch.p_A.Set(k, p_A(workspace.missed(k < missed ? k : 0)));
-  DirectInto(batch.p_A, batch.u_A, batch.p_I);
+  if (pylon_free_table_) {
+    MissedByPylonFreeTable(batch, missed, workspace);
+  } else {
+    DirectInto(batch.p_A, batch.u_A, batch.p_I);
+  }
   // Where no grid reaches, the table's part is exactly 0 and the share exactly 1: the direct value.
   for (Eigen::Index k = 0; k < missed; ++k) {
     const Eigen::Index i = workspace.missed(k);

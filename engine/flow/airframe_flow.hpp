@@ -29,6 +29,7 @@
 #include "engine/flow/prandtl_glauert.hpp"
 #include "engine/flow/wing_pylon_field.hpp"
 #include "engine/flow/wing_pylon_solution.hpp"
+#include "engine/flow/wing_pylon_split.hpp"
 #include "engine/geometry/airframe_description.hpp"
 #include "engine/geometry/body_profile.hpp"
 
@@ -114,8 +115,14 @@ class AirframeFlow {
     Eigen::ArrayXd direct_weight;  // their direct evaluation's share
     struct DirectBatch {
       Vec3Batch p_A, u_A, p_I;
+      Vec3Batch pylons_u_A;  // the pylons' part there (with a pylon-free table)
     };
     std::vector<DirectBatch> direct;  // by padded size / 8
+    // The missed points the pylon-free table leaves (in part) to the whole direct field.
+    Eigen::ArrayXi pylon_free_missed;
+    Eigen::ArrayXd pylon_free_direct_weight;
+    Eigen::ArrayXd pylon_free_share;  // per point of the missed batch: that weight, 0 elsewhere
+    std::vector<DirectBatch> pylon_free_direct;  // by padded size / 8
   };
 
   /// Fits every distinct body shape once at this Mach number and places the sources of the
@@ -141,13 +148,18 @@ class AirframeFlow {
 
   /// Compressible perturbation velocity per unit free-stream speed at points p_A (m), in A,
   /// summed over all components present: interpolated where the flow has a table whose valid
-  /// cells hold the point, direct elsewhere, blended between the two (C1, field_table.hpp).
+  /// cells hold the point, direct elsewhere, blended between the two (C1, field_table.hpp). With a
+  /// pylon-free table (FieldTableOptions::pylon_free_table) a point the first table leaves to
+  /// direct evaluation takes that table's field without the pylons plus the pylons' horseshoes and
+  /// strips evaluated directly, blended in turn into the whole direct field where it too refuses.
   /// Precondition: u_A.size() == p_A.size().
   void Velocity(const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& workspace) const;
   /// The same by the direct sums always (the reference the table is checked against).
   void DirectVelocity(const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& workspace) const;
   /// The table, or null for a direct flow.
   const FieldTable* Table() const { return table_.get(); }
+  /// The pylon-free table, or null (no table, the option off, or no pylon in the field).
+  const FieldTable* PylonFreeTable() const { return pylon_free_table_.get(); }
   /// The same for one component only.
   void ComponentVelocity(FlowComponent component, const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& workspace) const;
   /// Whether a component contributes at all in this flow.
@@ -165,6 +177,11 @@ class AirframeFlow {
   AirframeFlow(AirframeFlowOptions options) : options_(std::move(options)), stretch_(options_.mach) {}
   void AddIncompressible(FlowComponent component, const Vec3Batch& p_I, Vec3Batch& u_I) const;
   void DirectInto(const Vec3Batch& p_A, Vec3Batch& u_A, Vec3Batch& p_I) const;
+  // The field without, and of, the pylons' horseshoes and thickness strips (split_).
+  void WithoutPylonsInto(const Vec3Batch& p_A, Vec3Batch& u_A, Vec3Batch& p_I) const;
+  void PylonsInto(const Vec3Batch& p_A, Vec3Batch& u_A, Vec3Batch& p_I) const;
+  // Velocity() at the points the first table leaves to direct evaluation, gathered in `batch`.
+  void MissedByPylonFreeTable(Workspace::DirectBatch& batch, Eigen::Index missed, Workspace& workspace) const;
 
   AirframeFlowOptions options_;
   MachStretch stretch_;
@@ -173,6 +190,8 @@ class AirframeFlow {
   std::vector<BodyFitSummary> fits_;
   WingPylonField wing_pylon_;
   std::shared_ptr<const FieldTable> table_;  // null: direct evaluation
+  std::shared_ptr<const FieldTable> pylon_free_table_;
+  WingPylonSplit split_;  // set with pylon_free_table_
 };
 
 }  // namespace storesep::flow

@@ -14,13 +14,21 @@ constexpr double kReachEjectionSpeed_mps = 10.0;
 constexpr double kAftReachOverDrop = 0.25;
 constexpr double kSideReachOverDrop = 0.1;
 constexpr double kCrossSectionOverRadius = 2.5;
+// The pylon-free table reaches this far below the store's axis (in radii): past the cells the
+// whole-field table refuses below a pylon (~0.24 m under its trailing legs for the 0.19 m radius
+// store of configs/single_sc_finned.json).
+constexpr double kPylonFreeDepthOverRadius = 2.0;
 
 FieldBox Around(const Vec3& a_A, const Vec3& b_A) { return {a_A.cwiseMin(b_A), a_A.cwiseMax(b_A)}; }
 
-}  // namespace
+// The released store's axis at carriage, its length and largest radius.
+struct StoreExtent {
+  FieldBox axis;
+  double length_m = 0.0;
+  double radius_m = 0.0;
+};
 
-FieldTableLayout FieldTableLayoutFor(const geometry::AirframeDescription& airframe, const std::string& released_store,
-                                     const FieldTableOptions& options) {
+StoreExtent ExtentOf(const geometry::AirframeDescription& airframe, const std::string& released_store) {
   const auto store = std::find_if(airframe.stores.begin(), airframe.stores.end(),
                                   [&](const geometry::StoreInstance& s) { return s.name == released_store; });
   if (store == airframe.stores.end()) {
@@ -34,16 +42,31 @@ FieldTableLayout FieldTableLayoutFor(const geometry::AirframeDescription& airfra
   const double length_m = profile.Length();
   const double radius_m = profile.MaxRadius();
   if (!(length_m > 0.0) || !(radius_m > 0.0)) throw std::invalid_argument("field table: the released store has no size");
+  return {Around(store->placement.AxisPoint_A(0.0), store->placement.AxisPoint_A(length_m)), length_m, radius_m};
+}
 
-  const FieldBox axis = Around(store->placement.AxisPoint_A(0.0), store->placement.AxisPoint_A(length_m));
+FieldGridLayout FineGrid(const StoreExtent& store, const FieldTableOptions& options) {
+  const double half_width_m = kCrossSectionOverRadius * store.radius_m;
+  FieldGridLayout fine;
+  fine.spacing_m = options.fine_spacing_over_radius * store.radius_m;
+  fine.box.lo_A_m = store.axis.lo_A_m - Vec3::Constant(half_width_m);
+  fine.box.hi_A_m = store.axis.hi_A_m + Vec3(half_width_m, half_width_m, half_width_m + 0.25 * store.length_m);
+  return fine;
+}
+
+}  // namespace
+
+FieldTableLayout FieldTableLayoutFor(const geometry::AirframeDescription& airframe, const std::string& released_store,
+                                     const FieldTableOptions& options) {
+  const StoreExtent store = ExtentOf(airframe, released_store);
+  const FieldBox& axis = store.axis;
+  const double length_m = store.length_m;
+  const double radius_m = store.radius_m;
   const double half_width_m = kCrossSectionOverRadius * radius_m;
   const double t_s = options.reach_time_s;
   const double drop_m = 0.5 * kReachAccelerationOverG * units::kStandardGravity_mps2 * t_s * t_s + kReachEjectionSpeed_mps * t_s;
 
-  FieldGridLayout fine;
-  fine.spacing_m = options.fine_spacing_over_radius * radius_m;
-  fine.box.lo_A_m = axis.lo_A_m - Vec3::Constant(half_width_m);
-  fine.box.hi_A_m = axis.hi_A_m + Vec3(half_width_m, half_width_m, half_width_m + 0.25 * length_m);
+  const FieldGridLayout fine = FineGrid(store, options);
 
   FieldGridLayout coarse;
   coarse.spacing_m = options.coarse_spacing_over_radius * radius_m;
@@ -53,6 +76,17 @@ FieldTableLayout FieldTableLayoutFor(const geometry::AirframeDescription& airfra
 
   FieldTableLayout layout;
   layout.grids = {fine, coarse};
+  layout.tolerance = options.tolerance;
+  return layout;
+}
+
+FieldTableLayout PylonFreeLayoutFor(const geometry::AirframeDescription& airframe, const std::string& released_store,
+                                    const FieldTableOptions& options) {
+  const StoreExtent store = ExtentOf(airframe, released_store);
+  FieldGridLayout grid = FineGrid(store, options);
+  grid.box.hi_A_m.z() = store.axis.hi_A_m.z() + kPylonFreeDepthOverRadius * store.radius_m;
+  FieldTableLayout layout;
+  layout.grids = {grid};
   layout.tolerance = options.tolerance;
   return layout;
 }

@@ -20,6 +20,11 @@ struct FieldTableOptions {
   double coarse_spacing_over_radius = 1.0;
   /// A cell whose centre errs by more than this (per unit V∞, any component) is evaluated directly.
   double tolerance = 1e-4;
+  /// A second table of the field without the pylons' horseshoes and thickness strips, over the
+  /// fine grid's upper part (PylonFreeLayoutFor), for the points the first table refuses there:
+  /// they take it plus the pylons' part evaluated directly (AirframeFlow::Velocity) instead of the
+  /// whole direct field. False: those points are evaluated directly.
+  bool pylon_free_table = true;
   bool operator==(const FieldTableOptions&) const = default;
 };
 
@@ -34,5 +39,13 @@ struct FieldTableOptions {
 /// Throws std::invalid_argument if the store, its type or its shape is missing.
 FieldTableLayout FieldTableLayoutFor(const geometry::AirframeDescription& airframe, const std::string& released_store,
                                      const FieldTableOptions& options);
+
+/// The layout of the pylon-free table (FieldTableOptions::pylon_free_table): one grid at the fine
+/// grid's spacing over the fine grid's box from its top down to 2 r below the store's axis, where
+/// the first table refuses the cells next to the pylon's lower trailing legs and strip edges (the
+/// released store hangs there; a 1/d field 0.1-0.25 m away does not interpolate to 1e-4 V∞ at r/4).
+/// Same preconditions as FieldTableLayoutFor.
+FieldTableLayout PylonFreeLayoutFor(const geometry::AirframeDescription& airframe, const std::string& released_store,
+                                    const FieldTableOptions& options);
 
 }  // namespace storesep::flow
