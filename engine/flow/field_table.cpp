@@ -13,13 +13,37 @@ namespace {
 // that the scratch stays in cache.
 constexpr Eigen::Index kBuildChunk = 2048;
 
-// Catmull-Rom weights of nodes -1, 0, 1, 2 at t in [0, 1]: the cubic Hermite interpolant with
-// central-difference slopes, so C1 across cells and exact for quadratics.
-inline std::array<double, 4> CatmullRom(double t) {
+// Uniform cubic B-spline weights of coefficients -1, 0, 1, 2 at t in [0, 1] (de Boor, A Practical
+// Guide to Splines, ch. IX): C2 across cells; they sum to 1 and are >= 0, so a spline of
+// coefficients in [0, 1] stays in [0, 1].
+inline std::array<double, 4> CubicBSpline(double t) {
+  const double s = 1.0 - t;
   const double t2 = t * t;
   const double t3 = t2 * t;
-  return {0.5 * (-t + 2.0 * t2 - t3), 0.5 * (2.0 - 5.0 * t2 + 3.0 * t3), 0.5 * (t + 4.0 * t2 - 3.0 * t3),
-          0.5 * (t3 - t2)};
+  constexpr double kSixth = 1.0 / 6.0;
+  return {kSixth * s * s * s, kSixth * (3.0 * t3 - 6.0 * t2 + 4.0), kSixth * (-3.0 * t3 + 3.0 * t2 + 3.0 * t + 1.0),
+          kSixth * t3};
+}
+
+// The quasi-interpolating coefficients of a cubic B-spline along one line of n nodes (stride
+// `step` doubles, channels 0..2 of 4): c_j = (-f_{j-1} + 8 f_j - f_{j+1}) / 6, the first two terms
+// of (1 + delta^2 / 6)^-1 f, which is exact when delta^4 f = 0: the spline reproduces cubics and
+// errs by O(h^4) elsewhere, and each coefficient depends on 3 nodes only (an interpolating spline's
+// would depend on every node of the line, spreading a near-singular node's value along it). At the
+// ends f_{-1} and f_n are extrapolated cubically, which keeps cubics exact there too.
+// `line` is scratch of 4 n doubles.
+void QuasiInterpolateLine(double* values, std::size_t n, std::size_t step, std::vector<double>& line) {
+  if (n < 4) return;  // a grid has at least 1 + 2 kMarginCells + 3 nodes per axis
+  line.resize(4 * n);
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t c = 0; c < 3; ++c) line[4 * j + c] = values[4 * j * step + c];
+  constexpr double kSixth = 1.0 / 6.0;
+  for (std::size_t c = 0; c < 3; ++c) {
+    const auto f = [&](std::size_t j) { return line[4 * j + c]; };
+    values[c] = kSixth * (4.0 * f(0) + 5.0 * f(1) - 4.0 * f(2) + f(3));
+    for (std::size_t j = 1; j + 1 < n; ++j) values[4 * j * step + c] = kSixth * (8.0 * f(j) - f(j - 1) - f(j + 1));
+    values[4 * (n - 1) * step + c] = kSixth * (4.0 * f(n - 1) + 5.0 * f(n - 2) - 4.0 * f(n - 3) + f(n - 4));
+  }
 }
 
 // Evaluates `direct` at points[0 .. n) given by a generator, in chunks; `store(k, u)` receives each.
@@ -38,21 +62,26 @@ void EvaluateChunked(std::size_t n, const FieldTable::DirectField& direct, Point
   }
 }
 
-// Per cell: the weight is 0 over it (refused, or every stencil node's ω is 0), 1 over it (every
-// stencil node's ω is 1), or interpolated.
+// Per cell: the weight is 0 over it (refused, or every stencil coefficient ω <= kOmegaEmpty), 1
+// over it (every one >= kOmegaFull: the spline is a convex combination of them), or in between.
 enum CellKind : std::uint8_t { kEmpty = 0, kPartial = 1, kFull = 2 };
 
-// C1 step from 0 to 1 with zero slope at both ends: composed with the interpolated ω (C1 in the
-// grid, clamped only where S' vanishes) it gives a C1 weight.
-inline double SmoothStep(double s) {
-  const double c = std::clamp(s, 0.0, 1.0);
-  return c * c * (3.0 - 2.0 * c);
+// The weight of a grid from its spline ω: 0 for ω <= kOmegaEmpty, 1 for ω >= kOmegaFull and the
+// quintic smoothstep between (zero first and second derivatives at both ends), so that the C2 ω
+// gives a C2 weight that is exactly 0 or 1 over whole cells, not 1 - O(1e-6) where a distant
+// coefficient of the stencil is below 1 (which would send the point to direct evaluation for a
+// share of nothing).
+constexpr double kOmegaEmpty = 0.1;
+constexpr double kOmegaFull = 0.9;
+inline double BlendWeight(double omega) {
+  const double c = std::clamp((omega - kOmegaEmpty) / (kOmegaFull - kOmegaEmpty), 0.0, 1.0);
+  return c * c * c * (10.0 + c * (6.0 * c - 15.0));
 }
 
-// ω at the nodes: 0 within one node (Chebyshev distance) of a bad node, a ghost node or a corner
-// of a refused cell, then rising by 1 / kFieldTableBlendCells per node to 1. Its Catmull-Rom
-// interpolant then vanishes on the faces of the box and of the refused cells, whose stencils in
-// the face plane hold only nodes within one node of a bad one.
+// ω at the nodes, the B-spline coefficients of the weight: 0 within one node (Chebyshev distance)
+// of a ghost node or a corner of a refused cell, then rising by 1 / kFieldTableBlendCells per node
+// to 1. The spline then vanishes with its gradient and second normal derivative on the faces of
+// the box and of the refused cells: there it takes only coefficients within one node of the face.
 std::vector<double> NodalWeights(const std::array<int, 3>& nodes, const std::array<int, 3>& cells,
                                  const std::vector<std::uint8_t>& refused) {
   const std::size_t nx = static_cast<std::size_t>(nodes[0]), ny = static_cast<std::size_t>(nodes[1]),
@@ -119,9 +148,9 @@ std::ptrdiff_t FieldTable::Grid::Locate(const Vec3& p_A, std::array<int, 3>& cel
 }
 
 Eigen::Array4d FieldTable::Grid::At(const std::array<int, 3>& cell, const Vec3& t) const {
-  const auto wx = CatmullRom(t.x());
-  const auto wy = CatmullRom(t.y());
-  const auto wz = CatmullRom(t.z());
+  const auto wx = CubicBSpline(t.x());
+  const auto wy = CubicBSpline(t.y());
+  const auto wz = CubicBSpline(t.z());
   const std::size_t nx = static_cast<std::size_t>(nodes[0]);
   const std::size_t nxy = nx * static_cast<std::size_t>(nodes[1]);
   // Cell i's stencil is nodes i .. i+3 of the ghost-padded axis; 4 channels per node.
@@ -174,9 +203,25 @@ FieldTable FieldTable::Build(const FieldTableLayout& layout, const DirectField& 
         [&](std::size_t k, const Vec3& u) {
           for (std::size_t i = 0; i < 3; ++i) grid.values[4 * k + i] = u(static_cast<Eigen::Index>(i));
         });
+    // Nodal values to spline coefficients, one axis after the other (the prefilter is a tensor
+    // product). A non-finite node makes its neighbours' coefficients NaN, and the check below
+    // refuses every cell whose stencil holds one.
+    {
+      const std::size_t nz = static_cast<std::size_t>(grid.nodes[2]);
+      const std::array<std::size_t, 3> extent{nx, ny, nz};
+      const std::array<std::size_t, 3> stride{1, nx, nx * ny};
+      std::vector<double> line;
+      for (std::size_t axis = 0; axis < 3; ++axis) {
+        for (std::size_t start = 0; start < node_count; ++start) {
+          if ((start / stride[axis]) % extent[axis] != 0) continue;  // one pass per line along the axis
+          QuasiInterpolateLine(grid.values.data() + 4 * start, extent[axis], stride[axis], line);
+        }
+      }
+    }
 
-    // Each cell is accepted when its centre, where the interpolant strays furthest from smooth
-    // data, agrees with the direct field to the tolerance and every node of its stencil is finite.
+    // Each cell is accepted when its centre, where the spline's error on smooth data peaks (it is
+    // smaller at the nodes), agrees with the direct field to the tolerance and every coefficient
+    // of its stencil is finite.
     std::vector<std::uint8_t> refused(cell_count, 0);
     const std::size_t cx = static_cast<std::size_t>(grid.cells[0]), cy = static_cast<std::size_t>(grid.cells[1]);
     const auto cell_of = [&](std::size_t k) {
@@ -211,8 +256,8 @@ FieldTable FieldTable::Build(const FieldTableLayout& layout, const DirectField& 
           for (std::size_t a = 0; a < 4; ++a) {
             const double w = omega[static_cast<std::size_t>(cell[0]) + a +
                                    nx * (static_cast<std::size_t>(cell[1]) + b + ny * (static_cast<std::size_t>(cell[2]) + c))];
-            all_zero = all_zero && w == 0.0;
-            all_one = all_one && w == 1.0;
+            all_zero = all_zero && w <= kOmegaEmpty;
+            all_one = all_one && w >= kOmegaFull;
           }
       grid.kind[k] = all_one ? kFull : all_zero ? kEmpty : kPartial;
     }
@@ -244,7 +289,7 @@ Eigen::Index FieldTable::Interpolate(const Vec3Batch& p_A, Vec3Batch& u_A, Eigen
         remaining = 0.0;
         break;
       }
-      const double w = SmoothStep(v(3));
+      const double w = BlendWeight(v(3));
       sum += (remaining * w) * v.head<3>();
       remaining *= 1.0 - w;
       if (remaining == 0.0) break;

@@ -2,15 +2,17 @@
 // Points and velocities in the aircraft frame A (ξ forward, η right, ζ down). A tabulated
 // perturbation field: an AirframeFlow's compressible perturbation velocity per unit V∞, sampled on
 // nested uniform grids (a fine one near the carriage position, where the pylon, rack and wing are
-// close, and a coarse one over the rest of the region the store can reach) and interpolated
-// tricubically (Catmull-Rom in each axis: C1, exact for quadratics). The field is not smooth near
+// close, and a coarse one over the rest of the region the store can reach) and approximated by a
+// tricubic B-spline with local quasi-interpolating coefficients (C2, exact for cubics, O(h^4);
+// a C1 Catmull-Rom interpolant cost the 1-s finned trajectory ~10 more rejected steps than direct
+// evaluation through its second-derivative jumps at cell faces). The field is not smooth near
 // the source-strip and vortex sheets, so every cell is checked at its centre against direct
 // evaluation when it is built; a cell that errs by more than the tolerance there is refused.
 //
-// The grids, and the caller's direct evaluation after the last of them, are joined by a C1
+// The grids, and the caller's direct evaluation after the last of them, are joined by a C2
 // partition of unity rather than switched between: each grid carries a weight w in [0, 1] that
 // is 1 a few cells inside its box and away from its refused cells and falls smoothly to 0 (value
-// and gradient) at its box's faces and at the faces of its refused cells, and
+// and first and second derivatives) at its box's faces and at the faces of its refused cells, and
 //     u = w_1 u_1 + (1 - w_1) (w_2 u_2 + (1 - w_2) (... + (1 - w_n) u_direct)).
 // A jump where one grid hands over to the next, or to direct evaluation, would make the adaptive
 // integrator reject every step that straddles it (the 1e-4 V∞ jumps of a switch cost the 1-s

@@ -29,11 +29,14 @@ Vec3Batch Points(int n, const Vec3& lo, const Vec3& hi) {
   return p;
 }
 
-// A quadratic field: Catmull-Rom interpolation is exact for quadratics in each axis, and so is
-// the tensor product for any polynomial of degree <= 2 in each variable.
-Vec3 Quadratic(const Vec3& p) {
-  return {1.0 + 0.3 * p.x() - 0.2 * p.y() * p.z() + 0.05 * p.x() * p.x(), p.y() * p.y() - p.x() * p.z(),
-          0.7 * p.z() * p.z() * p.x() * p.y()};
+// A cubic field: the uniform cubic B-spline with quasi-interpolating coefficients
+// c = (1 - delta^2 / 6) f reproduces cubics in each axis (delta^4 f = 0 there; de Boor, A Practical
+// Guide to Splines, ch. XII), and so does the tensor product for any polynomial of degree <= 3 in
+// each variable. (Catmull-Rom, exact for quadratics only, errs on the cubic terms.)
+Vec3 Polynomial(const Vec3& p) {
+  return {1.0 + 0.3 * p.x() - 0.2 * p.y() * p.z() + 0.05 * p.x() * p.x() + 0.4 * p.x() * p.x() * p.x(),
+          p.y() * p.y() - p.x() * p.z() - 0.3 * p.y() * p.y() * p.y() * p.z() * p.z(),
+          0.7 * p.z() * p.z() * p.x() * p.y() + 0.2 * p.z() * p.z() * p.z() * p.x() * p.x() * p.x()};
 }
 
 // The velocity of a unit point source at c (incompressible, 1 / (4 pi r^2) radially).
@@ -48,21 +51,22 @@ FieldTable::DirectField Field(Vec3 (*f)(const Vec3&)) {
   };
 }
 
-TEST(FieldTable, ReproducesAPolynomialOfDegreeTwoPerAxis) {
+TEST(FieldTable, ReproducesAPolynomialOfDegreeThreePerAxis) {
   const Vec3 lo(-1.0, -0.5, 0.0), hi(1.0, 0.5, 2.0);
-  const FieldTable table = FieldTable::Build(OneGrid(lo, hi, 0.25, 1e-9), Field(Quadratic));
+  const FieldTable table = FieldTable::Build(OneGrid(lo, hi, 0.25, 1e-9), Field(Polynomial));
   EXPECT_EQ(table.Stats().rejected_cells, 0u);
   const Vec3Batch p = Points(500, lo, hi);
   Vec3Batch u(p.size());
   Eigen::ArrayXi missed(p.size());
   Eigen::ArrayXd direct_weight(p.size());
   ASSERT_EQ(table.Interpolate(p, u, missed, direct_weight), 0);
-  for (Eigen::Index i = 0; i < p.size(); ++i) EXPECT_LT((u(i) - Quadratic(p(i))).norm(), 1e-12) << i;
+  for (Eigen::Index i = 0; i < p.size(); ++i) EXPECT_LT((u(i) - Polynomial(p(i))).norm(), 1e-12) << i;
 }
 
-TEST(FieldTable, ErrorOfASmoothFieldFallsAsTheCubeOfTheSpacing) {
+TEST(FieldTable, ErrorOfASmoothFieldFallsAsTheFourthPowerOfTheSpacing) {
   // A source 1 m above the box: the field varies on a 1 m scale, as the airframe's does below
-  // the carriage. Catmull-Rom is third order: halving h divides the error by about 8.
+  // the carriage. The cubic B-spline quasi-interpolant is fourth order (de Boor, ch. XII): halving
+  // h divides the error by about 16 (Catmull-Rom, third order, by about 8).
   const Vec3 lo(0.0, -0.5, 1.0), hi(1.0, 0.5, 2.0);
   const auto source = [](const Vec3& p) { return Source(p, Vec3::Zero()); };
   const FieldTable::DirectField direct = [&](const Vec3Batch& p, Vec3Batch& u) {
@@ -80,8 +84,8 @@ TEST(FieldTable, ErrorOfASmoothFieldFallsAsTheCubeOfTheSpacing) {
   }
   // |u| is about 0.08 / m^2 * 1 / (4 pi) here; the 10 cm grid gives a few 1e-5.
   EXPECT_LT(errors[0], 1e-4);
-  EXPECT_GT(errors[0] / errors[1], 5.0);
-  EXPECT_LT(errors[0] / errors[1], 12.0);
+  EXPECT_GT(errors[0] / errors[1], 12.0);
+  EXPECT_LT(errors[0] / errors[1], 24.0);
 }
 
 TEST(FieldTable, LeavesCellsNearASingularityAndOutsideItsGridToTheCaller) {
@@ -120,8 +124,8 @@ TEST(FieldTable, PrefersTheFirstGridAndFallsBackToTheNext) {
   layout.grids = {FieldGridLayout{FieldBox{Vec3(0.0, 0.0, 0.0), Vec3(0.5, 0.5, 0.5)}, 0.05},
                   FieldGridLayout{FieldBox{Vec3(-1.0, -1.0, -1.0), Vec3(1.0, 1.0, 1.0)}, 0.5}};
   layout.tolerance = 1.0;
-  // A cubic in x: the coarse grid errs, the fine one much less.
-  const FieldTable table = FieldTable::Build(layout, Field([](const Vec3& p) { return Vec3(p.x() * p.x() * p.x(), 0.0, 0.0); }));
+  // A quartic in x (the spline is exact for cubics): the coarse grid errs, the fine one much less.
+  const FieldTable table = FieldTable::Build(layout, Field([](const Vec3& p) { return Vec3(std::pow(p.x(), 4), 0.0, 0.0); }));
   Vec3Batch p(2);
   p.Set(0, Vec3(0.33, 0.2, 0.2));  // in both
   p.Set(1, Vec3(0.83, 0.2, 0.2));  // in the coarse one only (the fine grid reaches 0.65)
@@ -129,8 +133,8 @@ TEST(FieldTable, PrefersTheFirstGridAndFallsBackToTheNext) {
   Eigen::ArrayXi missed(2);
   Eigen::ArrayXd direct_weight(2);
   ASSERT_EQ(table.Interpolate(p, u, missed, direct_weight), 0);
-  EXPECT_LT(std::abs(u(0).x() - std::pow(0.33, 3)), 1e-4);
-  EXPECT_GT(std::abs(u(1).x() - std::pow(0.83, 3)), 1e-3);
+  EXPECT_LT(std::abs(u(0).x() - std::pow(0.33, 4)), 1e-4);
+  EXPECT_GT(std::abs(u(1).x() - std::pow(0.83, 4)), 1e-3);
 }
 
 // The table with the caller's direct share added, along the segment a + s (b - a), s in [0, 1].
@@ -156,25 +160,25 @@ double MaxSecondDifference(const std::vector<Vec3>& u, double d) {
   return worst;
 }
 
-Vec3 Cubic(const Vec3& p) { return {p.x() * p.x() * p.x(), 0.0, 0.0}; }
+Vec3 Quartic(const Vec3& p) { return {std::pow(p.x(), 4), 0.0, 0.0}; }
 
 TEST(FieldTable, BlendsFromTheFineGridIntoTheCoarseOneAndIntoDirectEvaluationSmoothly) {
-  // The fine and coarse grids of a cubic in x disagree by ~1e-3 (the coarse one errs); a switch
+  // The fine and coarse grids of a quartic in x disagree by ~1e-3 (the coarse one errs); a switch
   // at the fine grid's edge (x = 0.65) would jump by that, and one at the coarse grid's edge
   // (x = 2.3, where direct evaluation takes over) by the coarse error. The blended field stays
-  // within the coarse error of the cubic and its second differences stay near |u''| = 6 x.
+  // within the coarse error of the quartic and its second differences stay near |u''| = 12 x^2.
   FieldTableLayout layout;
   layout.grids = {FieldGridLayout{FieldBox{Vec3(0.0, 0.0, 0.0), Vec3(0.5, 0.5, 0.5)}, 0.05},
                   FieldGridLayout{FieldBox{Vec3(-1.0, -1.0, -1.0), Vec3(1.0, 1.0, 1.0)}, 0.5}};
   layout.tolerance = 1.0;
-  const FieldTable table = FieldTable::Build(layout, Field(Cubic));
+  const FieldTable table = FieldTable::Build(layout, Field(Quartic));
   const int n = 40000;
   const Vec3 a(0.2, 0.25, 0.25), b(2.8, 0.25, 0.25);
-  const std::vector<Vec3> u = AlongSegment(table, Cubic, a, b, n);
+  const std::vector<Vec3> u = AlongSegment(table, Quartic, a, b, n);
   double worst = 0.0;
-  for (int i = 0; i <= n; ++i) worst = std::max(worst, std::abs(u[static_cast<std::size_t>(i)].x() - Cubic(a + (b - a) * (static_cast<double>(i) / n)).x()));
+  for (int i = 0; i <= n; ++i) worst = std::max(worst, std::abs(u[static_cast<std::size_t>(i)].x() - Quartic(a + (b - a) * (static_cast<double>(i) / n)).x()));
   EXPECT_LT(worst, 0.05);
-  EXPECT_LT(MaxSecondDifference(u, (b - a).norm() / n), 6.0 * 2.8 + 20.0);
+  EXPECT_LT(MaxSecondDifference(u, (b - a).norm() / n), 12.0 * 2.8 * 2.8 + 20.0);
 }
 
 TEST(FieldTable, BlendsIntoDirectEvaluationAroundRefusedCellsSmoothly) {
@@ -203,9 +207,9 @@ TEST(FieldTable, BlendsIntoDirectEvaluationAroundRefusedCellsSmoothly) {
 }
 
 TEST(FieldTable, RejectsAnEmptyLayout) {
-  EXPECT_THROW(FieldTable::Build(FieldTableLayout{}, Field(Quadratic)), std::invalid_argument);
-  EXPECT_THROW(FieldTable::Build(OneGrid(Vec3::Zero(), Vec3::Zero(), 0.1, 1.0), Field(Quadratic)), std::invalid_argument);
-  EXPECT_THROW(FieldTable::Build(OneGrid(Vec3::Zero(), Vec3::Ones(), 0.0, 1.0), Field(Quadratic)), std::invalid_argument);
+  EXPECT_THROW(FieldTable::Build(FieldTableLayout{}, Field(Polynomial)), std::invalid_argument);
+  EXPECT_THROW(FieldTable::Build(OneGrid(Vec3::Zero(), Vec3::Zero(), 0.1, 1.0), Field(Polynomial)), std::invalid_argument);
+  EXPECT_THROW(FieldTable::Build(OneGrid(Vec3::Zero(), Vec3::Ones(), 0.0, 1.0), Field(Polynomial)), std::invalid_argument);
 }
 
 }  // namespace
