@@ -91,6 +91,58 @@ TEST(TabulatedField, InterpolationErrorOverTheTableIsBounded) {
   }
 }
 
+// Below the pylon the whole-field table refuses the cells next to the pylon's lower trailing legs
+// and strip edges; the points there take the pylon-free table plus the pylons' part evaluated
+// directly, and most of them need no whole direct field. Against direct evaluation the result
+// errs as little as the first table's accepted cells do.
+TEST(TabulatedField, PointsRefusedBelowThePylonTakeThePylonFreeTable) {
+  const config::Configuration config = Parse(Bundled("single_sc_finned.json"));
+  const flow::AirframeFlow direct = flow::AirframeFlow::Build(config.airframe, assembly::AirframeFlowOptionsFor(config));
+  const flow::AirframeFlowOptions options = Tabulated(config);
+  const flow::AirframeFlow tabulated = flow::AirframeFlow::Build(config.airframe, options);
+  ASSERT_NE(tabulated.PylonFreeTable(), nullptr);
+  const flow::FieldTable& table = *tabulated.Table();
+  const flow::FieldTable& pylon_free = *tabulated.PylonFreeTable();
+  // The pylon-free box from 1.5 radii above the store's axis (about the pylon's tip) down: its
+  // upper part holds the pylon and reaches to 0.1 m under the wing, whose sheets it refuses in turn.
+  // The box reaches 2 r below the axis and the fine spacing is r / 4 (field_table_region.hpp).
+  flow::FieldBox box = pylon_free.Layout().grids.front().box;
+  const double radius_m = pylon_free.Layout().grids.front().spacing_m / options.field_table.fine_spacing_over_radius;
+  box.lo_A_m.z() = box.hi_A_m.z() - 3.5 * radius_m;
+  const int n = 4000;
+  Vec3Batch p(n);
+  for (int i = 0; i < n; ++i) {
+    const Vec3 f(std::fmod(0.5 + i * 0.6180339887, 1.0), std::fmod(0.25 + i * 0.7548776662, 1.0),
+                 std::fmod(0.125 + i * 0.5698402910, 1.0));
+    p.Set(i, box.lo_A_m + (box.hi_A_m - box.lo_A_m).cwiseProduct(f));
+  }
+  Vec3Batch scratch(n);
+  Eigen::ArrayXi missed(n), pylon_free_missed(n);
+  Eigen::ArrayXd weight(n), pylon_free_weight(n);
+  const Eigen::Index count = table.Interpolate(p, scratch, missed, weight);
+  Vec3Batch q(count), q_scratch(count);
+  for (Eigen::Index k = 0; k < count; ++k) q.Set(k, p(missed(k)));
+  const Eigen::Index left = pylon_free.Interpolate(q, q_scratch, pylon_free_missed, pylon_free_weight);
+  double share = 0.0, left_share = 0.0;
+  for (Eigen::Index k = 0; k < count; ++k) share += weight(k);
+  for (Eigen::Index k = 0; k < left; ++k) left_share += weight(pylon_free_missed(k)) * pylon_free_weight(k);
+  Vec3Batch u_table(n), u_direct(n);
+  flow::AirframeFlow::Workspace workspace;
+  tabulated.Velocity(p, u_table, workspace);
+  direct.Velocity(p, u_direct, workspace);
+  double worst = 0.0;
+  for (int i = 0; i < n; ++i) worst = std::max(worst, (u_table(i) - u_direct(i)).cwiseAbs().maxCoeff());
+  std::cout << "below the pylon: " << count << " of " << n << " points (direct share " << share
+            << ") refused by the first table, " << left << " of them (share " << left_share
+            << ") by the pylon-free one; max error per unit V " << worst << "\n";
+  EXPECT_GT(share, 0.02 * n);  // the first table alone leaves a few per cent of this box to direct evaluation
+  // Measured 0.19: what the pylon-free table refuses in turn lies within 0.15 m below the
+  // pylon's tip (z < 0.43 m); the finned trajectory sends 0.014 points per load evaluation to the
+  // whole direct field, against 1.7 that the first table refuses.
+  EXPECT_LT(left_share, 0.3 * share);
+  EXPECT_LT(worst, 5.0 * options.field_table.tolerance);
+}
+
 // Every bundled configuration, direct and tabulated: same status, miss distance within 1 mm,
 // attitudes within 0.05 deg at every output sample.
 TEST(TabulatedField, TrajectoriesOfEveryBundledConfigurationAgreeWithDirect) {
