@@ -35,7 +35,11 @@ namespace storesep::sweep {
 /// (field_table_bench, 2026-12-18) it builds in 1.11 s and the finned 1-s trajectory takes 45 ms
 /// direct and 10.8 ms tabulated, N* = 1.11 / 0.034 = 32 and 2 N* = 65, hence 64. A faster
 /// tabulated evaluation lowers N* only a little; a cheaper table build lowers it in proportion:
-/// recompute 2 N* with the formula above. Continuous designs such as a Latin hypercube (one run
+/// recompute 2 N* with the formula above. The C2 table with its pylon-free second table
+/// (field_table.hpp, airframe_flow.hpp; back to back with the previous table, loaded machine, CPU
+/// times) builds in 1.06 s instead of 0.97 s and takes the trajectory to 6.0 ms from 8.5 ms
+/// (52 ms direct): N* = 1.06 / 0.046 = 23 under that load; scaled to the quiet figures above
+/// (1.22 s, 7.6 ms) N* = 1.22 / 0.037 = 33 and 2 N* = 66, so 64 stays. Continuous designs such as a Latin hypercube (one run
 /// per flow) and the smoke study (8 runs per flow) stay direct.
 inline constexpr std::size_t kAutoTabulateMinRuns = 64;
 
