@@ -216,40 +216,47 @@ void AirframeFlow::AddIncompressible(FlowComponent component, const Vec3Batch& p
   for (const PointSourceSet& body : Sources(component)) body.AddInducedVelocity(p_I, u_I);
 }
 
-void AirframeFlow::DirectInto(const Vec3Batch& p_A, Vec3Batch& u_A, Vec3Batch& p_I) const {
-  stretch_.ToIncompressible(p_A, p_I);
+namespace {
+
+// u_A = the compressible perturbation of what `add_incompressible(p_I, u_I)` sums in I: every part
+// is summed in I before the single back-transform (report 5.1, eq 36).
+template <typename AddIncompressible>
+void SumInIncompressibleFrame(const MachStretch& stretch, const Vec3Batch& p_A, Vec3Batch& u_A, Vec3Batch& p_I,
+                              const AddIncompressible& add_incompressible) {
+  stretch.ToIncompressible(p_A, p_I);
   u_A.x.setZero();
   u_A.y.setZero();
   u_A.z.setZero();
-  // Every component is summed in I before the single back-transform (report 5.1, eq 36).
-  for (FlowComponent component : kAllFlowComponents) AddIncompressible(component, p_I, u_A);
-  stretch_.PerturbationToCompressibleInPlace(u_A);
+  add_incompressible(p_I, u_A);
+  stretch.PerturbationToCompressibleInPlace(u_A);
+}
+
+}  // namespace
+
+void AirframeFlow::DirectInto(const Vec3Batch& p_A, Vec3Batch& u_A, Vec3Batch& p_I) const {
+  SumInIncompressibleFrame(stretch_, p_A, u_A, p_I, [this](const Vec3Batch& p, Vec3Batch& u) {
+    for (FlowComponent component : kAllFlowComponents) AddIncompressible(component, p, u);
+  });
 }
 
 void AirframeFlow::WithoutPylonsInto(const Vec3Batch& p_A, Vec3Batch& u_A, Vec3Batch& p_I) const {
-  stretch_.ToIncompressible(p_A, p_I);
-  u_A.x.setZero();
-  u_A.y.setZero();
-  u_A.z.setZero();
-  for (FlowComponent component : kAllFlowComponents) {
-    if (component == FlowComponent::kPylonThickness) continue;
-    if (component == FlowComponent::kWingVortices) {
-      split_.AddWingVortexVelocity(p_I, u_A);
-    } else {
-      AddIncompressible(component, p_I, u_A);
+  SumInIncompressibleFrame(stretch_, p_A, u_A, p_I, [this](const Vec3Batch& p, Vec3Batch& u) {
+    for (FlowComponent component : kAllFlowComponents) {
+      if (component == FlowComponent::kPylonThickness) continue;
+      if (component == FlowComponent::kWingVortices) {
+        split_.AddWingVortexVelocity(p, u);
+      } else {
+        AddIncompressible(component, p, u);
+      }
     }
-  }
-  stretch_.PerturbationToCompressibleInPlace(u_A);
+  });
 }
 
 void AirframeFlow::PylonsInto(const Vec3Batch& p_A, Vec3Batch& u_A, Vec3Batch& p_I) const {
-  stretch_.ToIncompressible(p_A, p_I);
-  u_A.x.setZero();
-  u_A.y.setZero();
-  u_A.z.setZero();
-  split_.AddPylonVortexVelocity(p_I, u_A);
-  wing_pylon_.AddPylonThicknessVelocity(p_I, u_A);
-  stretch_.PerturbationToCompressibleInPlace(u_A);
+  SumInIncompressibleFrame(stretch_, p_A, u_A, p_I, [this](const Vec3Batch& p, Vec3Batch& u) {
+    split_.AddPylonVortexVelocity(p, u);
+    wing_pylon_.AddPylonThicknessVelocity(p, u);
+  });
 }
 
 void AirframeFlow::MissedByPylonFreeTable(Workspace::DirectBatch& batch, Eigen::Index missed, Workspace& workspace) const {

@@ -5,6 +5,7 @@
 
 #include "engine/clearance/triangle_mesh_surface.hpp"
 #include "engine/geometry/body_profile.hpp"
+#include "engine/geometry/store_description.hpp"
 
 namespace storesep::clearance::testing {
 
@@ -32,6 +33,18 @@ inline geometry::BodyProfileSpec OgiveCylinderProfile(double radius, double nose
   spec.segments = {{S::kTangentOgive, nose, 0.0, radius, {}}, {S::kConical, total - nose, radius, radius, {}}};
   spec.base = geometry::BaseKind::kOpen;
   return spec;
+}
+
+/// Cruciform fins for OgiveCylinderProfile(0.19, 0.76, 2.44): semispan 0.38 m from the axis,
+/// root chord 0.23 m, tip chord 0.15 m, leading edge 2.2 m aft of the nose, swept 0.5 rad.
+inline geometry::EmpennageDescription CruciformFins() {
+  geometry::EmpennageDescription fins;
+  fins.layout = geometry::EmpennageLayout::kCruciform;
+  fins.semispan_m = 0.38;
+  fins.body_radius_m = 0.19;
+  fins.station_aft_of_nose_m = 2.2;
+  fins.planform = {0.23, 0.15, 0.5};
+  return fins;
 }
 
 /// The plane ζ = zeta_m as an open square sheet of half-width `half` about the origin.

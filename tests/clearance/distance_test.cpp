@@ -19,6 +19,7 @@ namespace {
 
 using testing::BoxMesh;
 using testing::ConeCylinderProfile;
+using testing::CruciformFins;
 using testing::OgiveCylinderProfile;
 using testing::PlaneSheet;
 using testing::SphereProfile;
@@ -129,12 +130,7 @@ TEST(StoreDistance, BetweenTwoParallelBodiesOfRevolution) {
 TEST(StoreDistance, FinPlateWithThickness) {
   // A cruciform finned store level above a plane: the lower fin's tip chord, less half the fin
   // thickness, is the nearest part.
-  geometry::EmpennageDescription fins;
-  fins.layout = geometry::EmpennageLayout::kCruciform;
-  fins.semispan_m = 0.38;
-  fins.body_radius_m = 0.19;
-  fins.station_aft_of_nose_m = 2.2;
-  fins.planform = {0.23, 0.15, 0.5};
+  const geometry::EmpennageDescription fins = CruciformFins();
   const StoreSurface store(OgiveCylinderProfile(0.19, 0.76, 2.44), 1.22, fins, 0.01);
   const TriangleMeshSurface plane(PlaneSheet(0.0, 50.0));
   const StoreSurfaceDistance d = store.DistanceTo(plane, Pose(Vec3(0.0, 0.0, -1.0)));

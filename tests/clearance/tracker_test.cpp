@@ -159,12 +159,7 @@ AirframeClearanceModel PlaneAndFinnedStore(bool with_fins) {
   std::vector<ClearanceComponent> components;
   components.push_back({"pylon", ComponentKind::kPylon, "pylon",
                         std::make_unique<TriangleMeshSurface>(testing::PlaneSheet(0.0, 100.0))});
-  geometry::EmpennageDescription fins;
-  fins.layout = geometry::EmpennageLayout::kCruciform;
-  fins.semispan_m = 0.38;
-  fins.body_radius_m = 0.19;
-  fins.station_aft_of_nose_m = 2.2;
-  fins.planform = {0.23, 0.15, 0.5};
+  const geometry::EmpennageDescription fins = testing::CruciformFins();
   auto store = std::make_unique<StoreSurface>(testing::OgiveCylinderProfile(0.19, 0.76, 2.44), 1.22,
                                               with_fins ? std::optional(fins) : std::nullopt, 0.01);
   return AirframeClearanceModel(std::move(components), std::move(store), {0});
@@ -294,12 +289,7 @@ TEST(ClearanceTracker, CarriedBoundsKeepTheMinimaOfATumblingFinnedStoreExact) {
   components.push_back({"slope", ComponentKind::kWing, "slope", std::make_unique<TriangleMeshSurface>(SlopeSheet())});
   components.push_back({"box", ComponentKind::kPylon, "box",
                         std::make_unique<TriangleMeshSurface>(testing::BoxMesh(Vec3(-0.4, -0.3, -0.9), Vec3(0.4, 0.3, -0.6)))});
-  geometry::EmpennageDescription fins;
-  fins.layout = geometry::EmpennageLayout::kCruciform;
-  fins.semispan_m = 0.38;
-  fins.body_radius_m = 0.19;
-  fins.station_aft_of_nose_m = 2.2;
-  fins.planform = {0.23, 0.15, 0.5};
+  const geometry::EmpennageDescription fins = testing::CruciformFins();
   const AirframeClearanceModel model(
       std::move(components),
       std::make_unique<StoreSurface>(testing::OgiveCylinderProfile(0.19, 0.76, 2.44), 1.22, std::optional(fins), 0.01),
