@@ -231,6 +231,21 @@ void SumInIncompressibleFrame(const MachStretch& stretch, const Vec3Batch& p_A, 
   stretch.PerturbationToCompressibleInPlace(u_A);
 }
 
+// The workspace batch for `count` points, padded to a multiple of 8 so that a batch of that size
+// is reused from evaluation to evaluation, not reallocated.
+AirframeFlow::Workspace::DirectBatch& PaddedDirectBatch(std::vector<AirframeFlow::Workspace::DirectBatch>& batches,
+                                                        Eigen::Index count) {
+  const Eigen::Index padded = (count + 7) / 8 * 8;
+  const auto slot = static_cast<std::size_t>(padded / 8);
+  if (batches.size() <= slot) batches.resize(slot + 1);
+  AirframeFlow::Workspace::DirectBatch& batch = batches[slot];
+  if (batch.p_A.size() != padded) {
+    batch.p_A = Vec3Batch(padded);
+    batch.u_A = Vec3Batch(padded);
+  }
+  return batch;
+}
+
 }  // namespace
 
 void AirframeFlow::DirectInto(const Vec3Batch& p_A, Vec3Batch& u_A, Vec3Batch& p_I) const {
@@ -285,15 +300,8 @@ void AirframeFlow::MissedByPylonFreeTable(Workspace::DirectBatch& batch, Eigen::
   batch.u_A.y += (1.0 - share) * batch.pylons_u_A.y;
   batch.u_A.z += (1.0 - share) * batch.pylons_u_A.z;
   if (real == 0) return;
-  const Eigen::Index padded_left = (real + 7) / 8 * 8;
-  const auto slot = static_cast<std::size_t>(padded_left / 8);
-  if (workspace.pylon_free_direct.size() <= slot) workspace.pylon_free_direct.resize(slot + 1);
-  Workspace::DirectBatch& full = workspace.pylon_free_direct[slot];
-  if (full.p_A.size() != padded_left) {
-    full.p_A = Vec3Batch(padded_left);
-    full.u_A = Vec3Batch(padded_left);
-  }
-  for (Eigen::Index k = 0; k < padded_left; ++k) full.p_A.Set(k, batch.p_A(workspace.pylon_free_missed(k < real ? k : 0)));
+  Workspace::DirectBatch& full = PaddedDirectBatch(workspace.pylon_free_direct, real);
+  for (Eigen::Index k = 0; k < full.p_A.size(); ++k) full.p_A.Set(k, batch.p_A(workspace.pylon_free_missed(k < real ? k : 0)));
   DirectInto(full.p_A, full.u_A, full.p_I);
   for (Eigen::Index k = 0; k < real; ++k) {
     const Eigen::Index i = workspace.pylon_free_missed(k);
@@ -313,17 +321,10 @@ void AirframeFlow::Velocity(const Vec3Batch& p_A, Vec3Batch& u_A, Workspace& wor
   }
   const Eigen::Index missed = table_->Interpolate(p_A, u_A, workspace.missed, workspace.direct_weight);
   if (missed == 0) return;
-  // The points the table leaves out go through the direct sums as one batch, padded to a multiple
-  // of 8 (with copies of the first) so that a workspace batch of that size is reused, not reallocated.
-  const Eigen::Index padded = (missed + 7) / 8 * 8;
-  const auto slot = static_cast<std::size_t>(padded / 8);
-  if (workspace.direct.size() <= slot) workspace.direct.resize(slot + 1);
-  Workspace::DirectBatch& batch = workspace.direct[slot];
-  if (batch.p_A.size() != padded) {
-    batch.p_A = Vec3Batch(padded);
-    batch.u_A = Vec3Batch(padded);
-  }
-  for (Eigen::Index k = 0; k < padded; ++k) batch.p_A.Set(k, p_A(workspace.missed(k < missed ? k : 0)));
+  // The points the table leaves out go through the direct sums as one batch (padded with copies
+  // of the first).
+  Workspace::DirectBatch& batch = PaddedDirectBatch(workspace.direct, missed);
+  for (Eigen::Index k = 0; k < batch.p_A.size(); ++k) batch.p_A.Set(k, p_A(workspace.missed(k < missed ? k : 0)));
   if (pylon_free_table_) {
     MissedByPylonFreeTable(batch, missed, workspace);
   } else {
