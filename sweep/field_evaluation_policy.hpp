@@ -18,29 +18,18 @@ namespace storesep::sweep {
 ///   N* = T_table / (t_direct - t_tabulated)
 /// runs (T_table: the table's build; t_direct, t_tabulated: one run's trajectory with each field,
 /// clearance tracking included, flow and table builds excluded), and "auto" asks for about twice
-/// that on the finned reference: kAutoTabulateMinRuns ~ 2 N*(single_sc_finned).
+/// that, for the bundled configurations that break even later than the finned reference too.
 ///
-/// Re-measured for issue 17 after the direct kernels got faster (2-core machine, loaded by four
-/// other builds; CPU times of build/bench/field_table_bench, three runs back to back): the table of
-/// configs/single_sc_finned.json builds in 0.59-0.62 s (284k nodes), its 1-s trajectory takes
-/// 46.5-49.8 ms direct and 10.5-11.1 ms tabulated, so N* = 0.60 / 0.037 = 16 and 2 N* = 33. The
-/// other bundled configurations (minimum wall times of `storesep run CONFIG --json
-/// --field-evaluation direct|tabulated`, timing_s, three runs each, same load) break even later
-/// because their trajectories are cheaper: single_sc_unfinned 1.20 s / (70 - 9) ms = 20,
-/// mer_fuselage 1.03 s / (55 - 17) ms = 27, ter_sc 1.29 s / (49 - 11) ms = 34 (wall times under
-/// load; the finned reference measured so gives 1.52 s / (150 - 10) ms = 11, so these N* are
-/// uncertain by about 1.5x). Before the faster kernels the figures were 2.7 s / 0.18 s = 15
-/// (finned). The table then gained a blend band and a 3-cell margin per grid (field_table.hpp,
-/// 399k nodes), so that it hands over smoothly to direct evaluation: on a quiet machine
-/// (field_table_bench, 2026-12-18) it builds in 1.11 s and the finned 1-s trajectory takes 45 ms
-/// direct and 10.8 ms tabulated, N* = 1.11 / 0.034 = 32 and 2 N* = 65, hence 64. A faster
-/// tabulated evaluation lowers N* only a little; a cheaper table build lowers it in proportion:
-/// recompute 2 N* with the formula above. The C2 table with its pylon-free second table
-/// (field_table.hpp, airframe_flow.hpp; back to back with the previous table, loaded machine, CPU
-/// times) builds in 1.06 s instead of 0.97 s and takes the trajectory to 6.0 ms from 8.5 ms
-/// (52 ms direct): N* = 1.06 / 0.046 = 23 under that load; scaled to the quiet figures above
-/// (1.22 s, 7.6 ms) N* = 1.22 / 0.037 = 33 and 2 N* = 66, so 64 stays. Continuous designs such as a Latin hypercube (one run
-/// per flow) and the smoke study (8 runs per flow) stay direct.
+/// Measured for issue 17 (quiet 2-core machine, CPU times of build/bench/field_table_bench,
+/// 2026-12-18; the C2 table with its pylon-free second table, field_table.hpp, airframe_flow.hpp):
+/// the tables of configs/single_sc_finned.json build in 1.0 s (399k + 63k nodes) and its 1-s
+/// trajectory takes 45.2 ms direct and 5.4 ms tabulated, so N* = 1.0 / 0.040 = 25 and 2 N* = 50.
+/// The other bundled configurations break even later because their trajectories are cheaper
+/// (measured alike with an earlier table, under load: single_sc_unfinned N* = 20, mer_fuselage 27,
+/// ter_sc 34, against 16 for the finned reference, i.e. 1.3-2x its N*): 64 keeps "auto" near twice
+/// their break-even as well. A cheaper table build lowers N* in proportion: recompute with the
+/// formula above. Continuous designs such as a Latin hypercube (one run per flow) and the smoke
+/// study (8 runs per flow) stay direct.
 inline constexpr std::size_t kAutoTabulateMinRuns = 64;
 
 /// Replaces "auto" by "tabulated" when the flow serves at least kAutoTabulateMinRuns runs (all

@@ -148,7 +148,7 @@ class AirframeFlow {
 
   /// Compressible perturbation velocity per unit free-stream speed at points p_A (m), in A,
   /// summed over all components present: interpolated where the flow has a table whose valid
-  /// cells hold the point, direct elsewhere, blended between the two (C1, field_table.hpp). With a
+  /// cells hold the point, direct elsewhere, blended between the two (C2, field_table.hpp). With a
   /// pylon-free table (FieldTableOptions::pylon_free_table) a point the first table leaves to
   /// direct evaluation takes that table's field without the pylons plus the pylons' horseshoes and
   /// strips evaluated directly, blended in turn into the whole direct field where it too refuses.
